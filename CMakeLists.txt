@@ -1,0 +1,94 @@
+cmake_minimum_required(VERSION 3.25)
+project(sphlab VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SPHLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SPHLAB_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(SPHLAB_NATIVE "Tune for the build machine (-march=native)" ON)
+option(SPHLAB_BENCH "Build the Google Benchmark program" ON)
+
+find_package(OpenMP REQUIRED)
+find_package(fmt REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(GTest REQUIRED)
+find_package(MPI COMPONENTS CXX)
+
+# The version a run directory records: the project version plus the git commit when known.
+execute_process(COMMAND git describe --always --dirty --tags
+                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE SPHLAB_GIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT SPHLAB_GIT)
+  set(SPHLAB_GIT "unknown")
+endif()
+configure_file(src/sph/core/version.hpp.in ${CMAKE_BINARY_DIR}/generated/sph/core/version.hpp @ONLY)
+
+set(SPHLAB_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(SPHLAB_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# ---- the library: every source under src/sph ----
+file(GLOB_RECURSE SPHLAB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/sph/*.cpp)
+add_library(sphlab_lib STATIC ${SPHLAB_SOURCES})
+target_include_directories(sphlab_lib PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(sphlab_lib PUBLIC OpenMP::OpenMP_CXX fmt::fmt tomlplusplus::tomlplusplus
+                                        nlohmann_json::nlohmann_json ZLIB::ZLIB)
+target_compile_options(sphlab_lib PRIVATE ${SPHLAB_WARNINGS})
+if(SPHLAB_NATIVE AND NOT SPHLAB_SANITIZE)
+  target_compile_options(sphlab_lib PUBLIC -march=native)
+endif()
+target_compile_definitions(sphlab_lib PUBLIC SPHLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# ---- the command line ----
+file(GLOB SPHLAB_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/*.cpp)
+add_executable(sphlab ${SPHLAB_APP_SOURCES})
+target_link_libraries(sphlab PRIVATE sphlab_lib CLI11::CLI11)
+target_compile_options(sphlab PRIVATE ${SPHLAB_WARNINGS})
+if(MPI_CXX_FOUND)
+  target_link_libraries(sphlab PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(sphlab PRIVATE SPHLAB_HAVE_MPI=1)
+endif()
+
+# ---- tests: one executable per tier, CTest labels unit / integration / validation ----
+enable_testing()
+include(GoogleTest)
+foreach(tier unit integration validation)
+  file(GLOB tier_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/${tier}/*.cpp)
+  if(tier_sources)
+    add_executable(${tier}_tests ${tier_sources})
+    target_link_libraries(${tier}_tests PRIVATE sphlab_lib GTest::gtest GTest::gtest_main)
+    target_compile_definitions(${tier}_tests PRIVATE SPHLAB_BINARY_DIR="${CMAKE_BINARY_DIR}"
+                               SPHLAB_EXE="$<TARGET_FILE:sphlab>")
+    add_dependencies(${tier}_tests sphlab)
+    gtest_discover_tests(${tier}_tests PROPERTIES LABELS ${tier} DISCOVERY_TIMEOUT 60)
+  endif()
+endforeach()
+
+# ---- benchmarks ----
+if(SPHLAB_BENCH)
+  find_package(benchmark REQUIRED)
+  file(GLOB SPHLAB_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
+  if(SPHLAB_BENCH_SOURCES)
+    add_executable(sphlab_bench ${SPHLAB_BENCH_SOURCES})
+    target_link_libraries(sphlab_bench PRIVATE sphlab_lib benchmark::benchmark)
+  endif()
+endif()
+
+# ---- fuzzing (clang + libFuzzer) ----
+if(SPHLAB_FUZZ)
+  add_executable(fuzz_case_loader ${CMAKE_SOURCE_DIR}/fuzz/fuzz_case_loader.cpp)
+  target_link_libraries(fuzz_case_loader PRIVATE sphlab_lib)
+  target_compile_options(fuzz_case_loader PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_case_loader PRIVATE -fsanitize=fuzzer)
+endif()

@@ -1,0 +1,20 @@
+#include "cli_common.hpp"
+
+#include <omp.h>
+
+#include "sph/io/case_loader.hpp"
+
+namespace sphlab_cli {
+
+sph::CaseConfig load_case(const std::string& file, const std::vector<std::string>& overrides) {
+  sph::CaseConfig config = file.empty() ? sph::CaseConfig{} : sph::load_case_file(file);
+  for (const auto& assignment : overrides) sph::apply_override(config, assignment);
+  sph::validate_case(config, file.empty() ? std::string("built-in default case with --set overrides") : file);
+  return config;
+}
+
+void set_threads(int threads) {
+  if (threads > 0) omp_set_num_threads(threads);
+}
+
+}  // namespace sphlab_cli

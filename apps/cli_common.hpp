@@ -1,0 +1,18 @@
+#pragma once
+// Pieces shared by the sphlab subcommands: loading a case with overrides, threads.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sph/simulation/case_config.hpp"
+
+namespace sphlab_cli {
+
+/// The case: the file if given (else the built-in default, the paper's Fig. 3 case), then each
+/// --set override in order, then the cross-key checks.
+sph::CaseConfig load_case(const std::string& file, const std::vector<std::string>& overrides);
+
+/// Sets the OpenMP thread count when given (0 or absent: OpenMP's default).
+void set_threads(int threads);
+
+}  // namespace sphlab_cli

@@ -1,0 +1,84 @@
+#include "sph/analysis/advice.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+
+#include "sph/kernels/kernel.hpp"
+#include "sph/particles/couette_lattice.hpp"
+
+namespace sph {
+
+Advice advise(const CaseConfig& c) {
+  Advice a{};
+  const double L = c.domain.width, nu = c.fluid.viscosity, K = c.fluid.stiffness;
+  a.shear_rate = std::abs(c.walls.right_velocity - c.walls.left_velocity) / L;
+  a.ratio = nu * a.shear_rate / K;
+  a.v_max = std::max(std::abs(c.walls.left_velocity), std::abs(c.walls.right_velocity));
+  a.mach = a.v_max / std::sqrt(K);
+  a.density_fluctuation = a.mach * a.mach;
+  a.reynolds = a.v_max * L / nu;
+  a.critical_reynolds = a.density_fluctuation / newtonian_ratio_threshold;
+  a.critical_reynolds_paper = max_density_fluctuation / newtonian_ratio_threshold;
+  a.h = std::visit([](const auto& k) { return k.h(); }, make_kernel(c.kernel.type, resolution_of(c).cutoff));
+  const double g = std::hypot(c.fluid.body_force[0], c.fluid.body_force[1]);
+  a.limits = stability_limits(a.h, std::sqrt(K), nu, g);
+  a.dt = c.time.dt;
+  a.newtonian = a.ratio > newtonian_ratio_threshold;
+  if (a.shear_rate == 0.0)
+    a.verdict = "no shear (walls at the same velocity): nu0*gamma_dot/K = 0, the elastic effect dominates completely";
+  else if (a.newtonian)
+    a.verdict = fmt::format("Newtonian regime: nu0*gamma_dot/K = {:.4g} > {:.0e}; expect mu/mu0 close to 1", a.ratio,
+                            newtonian_ratio_threshold);
+  else
+    a.verdict = fmt::format(
+        "elastic-effect regime: nu0*gamma_dot/K = {:.4g} <= {:.0e}; expect an effective viscosity above mu0 and "
+        "an oscillating, layered profile (paper Figs. 4-6). To be Newtonian at this shear rate K must be below {:.4g}",
+        a.ratio, newtonian_ratio_threshold, nu * a.shear_rate / newtonian_ratio_threshold);
+  if (a.density_fluctuation > max_density_fluctuation)
+    a.notes.push_back(fmt::format("compressibility: delta ~ Ma^2 = {:.3g} exceeds {} (Morris et al. 1997); raise K above "
+                                  "{:.4g} to keep it under",
+                                  a.density_fluctuation, max_density_fluctuation,
+                                  a.v_max * a.v_max / max_density_fluctuation));
+  for (const auto& l : a.limits) {
+    const double excess = a.dt / l.dt_max;
+    if (excess > stability_margin)
+      a.notes.push_back(fmt::format("time step: dt = {} is {:.3g} times the {} limit {} = {:.4g} (more than the allowed "
+                                    "margin {}): `sphlab run` refuses it without --allow-unstable",
+                                    a.dt, excess, l.name, l.formula, l.dt_max, stability_margin));
+    else if (excess > 1.0)
+      a.notes.push_back(fmt::format("time step: dt = {} is {:.3g} times the {} limit {} = {:.4g}; allowed (within the "
+                                    "margin {}; the paper's own dt = 0.02 is 1.44 times the viscous limit and is stable)",
+                                    a.dt, excess, l.name, l.formula, l.dt_max, stability_margin));
+  }
+  return a;
+}
+
+double worst_limit_excess(const Advice& advice, const StabilityLimit** worst) {
+  double excess = 0.0;
+  for (const auto& l : advice.limits) {
+    if (advice.dt / l.dt_max > excess) {
+      excess = advice.dt / l.dt_max;
+      if (worst) *worst = &l;
+    }
+  }
+  return excess;
+}
+
+std::string format_advice(const Advice& a) {
+  std::string s;
+  s += fmt::format("  nu0*gamma_dot/K  {:<12.4g} (eq. 11; gamma_dot = {:.4g})\n", a.ratio, a.shear_rate);
+  s += fmt::format("  Mach number      {:<12.4g} (V_max = {:.4g})\n", a.mach, a.v_max);
+  s += fmt::format("  delta ~ Ma^2     {:<12.4g} (eq. 7; keep below {})\n", a.density_fluctuation, max_density_fluctuation);
+  s += fmt::format("  Reynolds number  {:<12.4g} (V_max L / nu0)\n", a.reynolds);
+  s += fmt::format("  critical Re      {:<12.4g} (eq. 14 at this Mach number: Ma^2 / 3e-3; the paper's bound "
+                   "0.03/3e-3 = {:g})\n",
+                   a.critical_reynolds, a.critical_reynolds_paper);
+  for (const auto& l : a.limits)
+    s += fmt::format("  dt limit {:<8}{:<12.4g} ({}; dt = {} is {:.3g} of it)\n", l.name, l.dt_max, l.formula, a.dt,
+                     a.dt / l.dt_max);
+  s += fmt::format("  verdict          {}\n", a.verdict);
+  for (const auto& n : a.notes) s += fmt::format("  note             {}\n", n);
+  return s;
+}
+
+}  // namespace sph

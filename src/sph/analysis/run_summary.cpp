@@ -1,0 +1,103 @@
+#include "sph/analysis/run_summary.hpp"
+
+#include <cmath>
+
+#include "sph/analysis/advice.hpp"
+#include "sph/analysis/block_average.hpp"
+#include "sph/analysis/steady_state.hpp"
+
+namespace sph {
+
+namespace {
+
+/// Mean and block-averaged error of a column over the window's rows, NaN-free.
+nlohmann::json averaged(const CsvTable& table, const std::string& column, const AveragingWindow& w) {
+  const std::vector<double> all = table.column(column);
+  std::vector<double> values;
+  for (std::size_t r = w.first_row; r < w.first_row + w.rows; ++r)
+    if (std::isfinite(all[r])) values.push_back(all[r]);
+  if (values.empty()) return nullptr;
+  const BlockAverage b = block_average(values);
+  nlohmann::json j{{"mean", b.mean}, {"samples", values.size()}, {"block_size", b.block_size},
+                   {"plateau_found", b.plateau_found}};
+  j["stderr"] = std::isfinite(b.standard_error) ? nlohmann::json(b.standard_error) : nlohmann::json(nullptr);
+  return j;
+}
+
+}  // namespace
+
+AveragingWindow averaging_window(const CaseConfig& config, const CsvTable& table) {
+  AveragingWindow w;
+  const std::vector<double> t = table.column("t"), mu = table.column("mu_ratio");
+  if (t.empty()) return w;
+  // Candidates: the wall at its final velocity and mu defined.
+  std::size_t first = 0;
+  while (first < t.size() && (t[first] < config.walls.ramp_time || !std::isfinite(mu[first]))) ++first;
+  if (config.analysis.average_from >= 0.0) {
+    while (first < t.size() && t[first] < config.analysis.average_from) ++first;
+    w.method = "fixed start (analysis.average_from)";
+    w.steady = true;
+    w.first_row = first;
+  } else {
+    const std::vector<double> candidate(mu.begin() + static_cast<std::ptrdiff_t>(first), mu.end());
+    if (candidate.size() >= 8) {
+      const SteadyState s = detect_steady_state(candidate);
+      w.first_row = first + s.start;
+      w.steady = s.steady;
+      w.method = s.method;
+      w.reason = s.reason;
+    } else {
+      w.first_row = first;
+      w.steady = false;
+      w.method = "too few samples after the ramp to detect a steady state";
+    }
+  }
+  w.rows = t.size() > w.first_row ? t.size() - w.first_row : 0;
+  if (w.rows > 0) {
+    w.t_begin = t[w.first_row];
+    w.t_end = t.back();
+  }
+  return w;
+}
+
+nlohmann::json summarize_timeseries(const CaseConfig& config, const CsvTable& table) {
+  const Advice a = advise(config);
+  nlohmann::json s;
+  s["ratio"] = a.ratio;
+  s["mach"] = a.mach;
+  s["reynolds"] = a.reynolds;
+  s["density_fluctuation_estimate"] = a.density_fluctuation;
+  s["nominal_viscosity"] = config.fluid.density * config.fluid.viscosity;
+  const AveragingWindow w = averaging_window(config, table);
+  nlohmann::json ev = averaged(table, "mu_ratio", w);
+  if (ev.is_null()) ev = nlohmann::json::object();
+  ev["window"] = {{"t_begin", w.t_begin}, {"t_end", w.t_end}, {"rows", w.rows}, {"steady", w.steady},
+                  {"method", w.method}, {"reason", w.reason}};
+  ev["unit"] = "mu/mu0";
+  s["effective_viscosity"] = ev;
+  s["steady"] = w.steady;
+  const nlohmann::json nominal = averaged(table, "dissipation_nominal", w);
+  const nlohmann::json total = averaged(table, "dissipation_total", w);
+  const double gamma = a.shear_rate;
+  s["dissipation"] = {{"nominal", nominal.is_null() ? nlohmann::json(nullptr) : nominal["mean"]},
+                      {"nominal_stderr", nominal.is_null() ? nlohmann::json(nullptr) : nominal["stderr"]},
+                      {"total", total.is_null() ? nlohmann::json(nullptr) : total["mean"]},
+                      {"total_stderr", total.is_null() ? nlohmann::json(nullptr) : total["stderr"]},
+                      {"theoretical", s["nominal_viscosity"].get<double>() * gamma * gamma * config.domain.width *
+                                          config.domain.length}};
+  if (!table.rows.empty()) {
+    const auto& last = table.rows.back();
+    const double v = last[table.index("rightmost_vy")], v_series = last[table.index("rightmost_v_series")];
+    s["rightmost_velocity_error"] = v_series != 0.0 ? nlohmann::json((v - v_series) / v_series) : nlohmann::json(nullptr);
+    s["rightmost_force"] = {{"x", last[table.index("rightmost_fx")]}, {"y", last[table.index("rightmost_fy")]}};
+    s["density_deviation_max"] = 0.0;
+    double dev = 0.0;
+    for (double d : table.column("density_deviation")) dev = std::max(dev, d);
+    s["density_deviation_max"] = dev;
+    s["profile_error_final"] = last[table.index("profile_error")];
+    s["t_end"] = last[table.index("t")];
+  }
+  return s;
+}
+
+}  // namespace sph

@@ -1,0 +1,27 @@
+#pragma once
+// summary.json from what a run wrote (timeseries.csv): the steady-state window, the
+// effective viscosity with its block-averaged standard error, dissipation, and the error of
+// the tracked near-wall particle against the series solution.
+#include <nlohmann/json.hpp>
+
+#include "sph/io/csv_reader.hpp"
+#include "sph/simulation/case_config.hpp"
+
+namespace sph {
+
+struct AveragingWindow {
+  double t_begin = 0.0, t_end = 0.0;
+  std::size_t first_row = 0, rows = 0;
+  bool steady = false;
+  std::string method;
+  std::string reason;  ///< why the window is not steady; empty when it is
+};
+
+/// The rows to average over: from analysis.average_from if set, else the steady state
+/// detected (MSER + drift test) on mu_ratio after the wall has reached its final velocity.
+AveragingWindow averaging_window(const CaseConfig& config, const CsvTable& timeseries);
+
+/// The summary's physics part (run bookkeeping such as wall time is added by the runner).
+nlohmann::json summarize_timeseries(const CaseConfig& config, const CsvTable& timeseries);
+
+}  // namespace sph

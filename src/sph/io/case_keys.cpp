@@ -1,0 +1,380 @@
+#include "sph/io/case_keys.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <type_traits>
+#include <utility>
+
+#include <toml++/toml.h>
+
+#include "sph/io/did_you_mean.hpp"
+
+namespace sph {
+namespace {
+
+// ---- enum words: one array per enum, in declaration order ----
+
+template <class E>
+struct EnumWord {
+  E value;
+  std::string_view word;
+};
+
+constexpr std::array kernel_words{
+    EnumWord<KernelType>{KernelType::quintic, "quintic"},
+    EnumWord<KernelType>{KernelType::cubic_spline, "cubic_spline"},
+    EnumWord<KernelType>{KernelType::wendland_c2, "wendland_c2"},
+};
+constexpr std::array eos_words{
+    EnumWord<EosType>{EosType::linear, "linear"},
+    EnumWord<EosType>{EosType::tait, "tait"},
+};
+constexpr std::array integrator_words{
+    EnumWord<IntegratorType>{IntegratorType::euler, "euler"},
+    EnumWord<IntegratorType>{IntegratorType::symplectic_euler, "symplectic_euler"},
+    EnumWord<IntegratorType>{IntegratorType::velocity_verlet, "velocity_verlet"},
+};
+constexpr std::array wall_pressure_words{
+    EnumWord<WallPressure>{WallPressure::summation, "summation"},
+    EnumWord<WallPressure>{WallPressure::neumann, "neumann"},
+};
+constexpr std::array lattice_words{
+    EnumWord<LatticePlacement>{LatticePlacement::paper, "paper"},
+    EnumWord<LatticePlacement>{LatticePlacement::centred, "centred"},
+};
+
+// Picks an enum's word array by type, for the generic word_key builder below.
+constexpr const auto& words_for(std::type_identity<KernelType>) { return kernel_words; }
+constexpr const auto& words_for(std::type_identity<EosType>) { return eos_words; }
+constexpr const auto& words_for(std::type_identity<IntegratorType>) { return integrator_words; }
+constexpr const auto& words_for(std::type_identity<WallPressure>) { return wall_pressure_words; }
+constexpr const auto& words_for(std::type_identity<LatticePlacement>) { return lattice_words; }
+
+template <class E>
+std::string_view word_of(E value) {
+  for (const auto& entry : words_for(std::type_identity<E>{}))
+    if (entry.value == value) return entry.word;
+  return "<invalid>";  // only reachable through a cast of an out-of-range integer
+}
+
+template <class E>
+std::optional<E> value_of(std::string_view word) {
+  for (const auto& entry : words_for(std::type_identity<E>{}))
+    if (entry.word == word) return entry.value;
+  return std::nullopt;
+}
+
+template <class E>
+std::vector<std::string> words_of() {
+  std::vector<std::string> words;
+  for (const auto& entry : words_for(std::type_identity<E>{})) words.emplace_back(entry.word);
+  return words;
+}
+
+// ---- bounds used by the table ----
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+constexpr Bounds positive{.min = 0.0, .min_open = true};
+constexpr Bounds non_negative{.min = 0.0};
+constexpr Bounds finite{};
+constexpr Bounds unit_interval{.min = 0.0, .max = 1.0};
+constexpr Bounds below_half{.min = 0.0, .max = 0.5, .max_open = true};
+constexpr Bounds beta_cap{.min = 1.0, .infinity_allowed = true};
+
+// ---- builders: one per key type ----
+
+// SPH_KEY(fluid.density) expands to the key's name "fluid.density" and an accessor returning
+// a reference to config.fluid.density, so a key's name and its CaseConfig member cannot drift
+// apart. The accessor is generic: it yields a const reference for a const CaseConfig.
+#define SPH_KEY(path) #path, [](auto& config) -> auto& { return config.path; }
+
+template <class Ref>
+CaseKey number_key(const char* name, Ref ref, std::string unit, Bounds bounds,
+                   std::string description) {
+  return CaseKey{name, KeyType::number, std::move(unit), std::move(description), bounds, {},
+                 [ref](const CaseConfig& c) { return KeyValue{ref(c)}; },
+                 [ref](CaseConfig& c, const KeyValue& v) { ref(c) = std::get<double>(v); }};
+}
+
+template <class Ref>
+CaseKey integer_key(const char* name, Ref ref, std::string description) {
+  return CaseKey{name, KeyType::integer, "", std::move(description), {}, {},
+                 [ref](const CaseConfig& c) { return KeyValue{ref(c)}; },
+                 [ref](CaseConfig& c, const KeyValue& v) { ref(c) = std::get<std::uint64_t>(v); }};
+}
+
+template <class Ref>
+CaseKey vector2_key(const char* name, Ref ref, std::string unit, std::string description) {
+  using Vector = std::array<double, 2>;
+  return CaseKey{name, KeyType::vector2, std::move(unit), std::move(description), finite, {},
+                 [ref](const CaseConfig& c) { return KeyValue{ref(c)}; },
+                 [ref](CaseConfig& c, const KeyValue& v) { ref(c) = std::get<Vector>(v); }};
+}
+
+template <class Ref>
+CaseKey word_key(const char* name, Ref ref, std::string description) {
+  using E = std::remove_cvref_t<decltype(ref(std::declval<CaseConfig&>()))>;
+  return CaseKey{name, KeyType::word, "", std::move(description), {}, words_of<E>(),
+                 [ref](const CaseConfig& c) { return KeyValue{std::string(word_of(ref(c)))}; },
+                 [ref](CaseConfig& c, const KeyValue& v) {
+                   ref(c) = value_of<E>(std::get<std::string>(v)).value();
+                 }};
+}
+
+// Units are the paper's reduced units (section 2): length r_c = 1e-4 m, mass m = 7.826e-11 kg,
+// time 5e-3 s (so that nu0 = 1), all at the reference spacing.
+std::vector<CaseKey> make_case_keys() {
+  return {
+      number_key(SPH_KEY(domain.width), "length", positive,
+                 "L, wall-to-wall distance (x); at least 4 spacings"),
+      number_key(SPH_KEY(domain.length), "length", positive,
+                 "H, periodic length (y); a whole multiple of domain.spacing"),
+      number_key(SPH_KEY(domain.spacing), "length", positive,
+                 "a, initial hexagonal-lattice spacing (the resolution parameter)"),
+      number_key(SPH_KEY(domain.reference_spacing), "length", positive,
+                 "spacing at which kernel.cutoff and fluid.particle_mass are given"),
+      word_key(SPH_KEY(domain.lattice),
+               "lattice placement: one lattice from a/2 inside x = -1 (paper) or fluid columns "
+               "centred between the walls (centred)"),
+      number_key(SPH_KEY(fluid.density), "mass/length^2", positive,
+                 "rho0, reference density (mu0 = rho0 nu0)"),
+      number_key(SPH_KEY(fluid.viscosity), "length^2/time", positive,
+                 "nu0, kinematic viscosity (Morris viscous term, eq. 5)"),
+      number_key(SPH_KEY(fluid.stiffness), "length^2/time^2", positive,
+                 "K in P = K rho (eq. 6), K = c^2 (c the speed of sound)"),
+      vector2_key(SPH_KEY(fluid.body_force), "length/time^2", "g = [gx, gy], body force per mass"),
+      word_key(SPH_KEY(fluid.eos), "equation of state: P = K rho (linear, eq. 6) or Tait"),
+      number_key(SPH_KEY(fluid.tait_gamma), "", positive,
+                 "exponent of the Tait EOS (used only with fluid.eos = \"tait\")"),
+      number_key(SPH_KEY(fluid.particle_mass), "mass", positive,
+                 "particle mass at the reference spacing"),
+      word_key(SPH_KEY(kernel.type), "smoothing kernel; quintic is Morris 1997 (support 3h)"),
+      number_key(SPH_KEY(kernel.cutoff), "length", positive,
+                 "r_c, kernel support radius at the reference spacing (h = r_c/3 for quintic)"),
+      number_key(SPH_KEY(walls.left_velocity), "length/time", finite,
+                 "final y-velocity of the wall at x = 0"),
+      number_key(SPH_KEY(walls.right_velocity), "length/time", finite,
+                 "V0, final y-velocity of the wall at x = L"),
+      number_key(SPH_KEY(walls.ramp_time), "time", non_negative,
+                 "wall velocities ramp linearly from 0 over this time; 0 = at once"),
+      number_key(SPH_KEY(walls.beta_max), "", beta_cap,
+                 "cap on 1 + d_j/d_i in the fictitious wall velocity (eq. 8); inf = no cap "
+                 "(the paper), Morris 1997 uses 1.5"),
+      word_key(SPH_KEY(walls.pressure),
+               "boundary-particle density/pressure: own summation density (eq. 4) or taken "
+               "from the interacting fluid particle (neumann)"),
+      number_key(SPH_KEY(time.dt), "time", positive, "time step"),
+      number_key(SPH_KEY(time.end), "time", positive, "end time of the run"),
+      word_key(SPH_KEY(time.integrator), "time integration scheme; euler is the paper's"),
+      number_key(SPH_KEY(initial.perturbation), "spacing", below_half,
+                 "amplitude of the random initial displacement of fluid particles"),
+      integer_key(SPH_KEY(initial.seed), "seed of the initial perturbation"),
+      number_key(SPH_KEY(output.every), "time", positive, "interval between rows of timeseries.csv"),
+      number_key(SPH_KEY(output.profiles_every), "time", non_negative,
+                 "interval between velocity profiles in profiles.csv"),
+      number_key(SPH_KEY(output.snapshots_every), "time", non_negative,
+                 "interval between VTU snapshots; 0 = first and last only"),
+      number_key(SPH_KEY(output.checkpoint_every), "time", non_negative,
+                 "interval between checkpoints; 0 = only at the end"),
+      number_key(SPH_KEY(neighbors.skin), "cutoff", unit_interval,
+                 "Verlet skin added to the cut-off"),
+      number_key(SPH_KEY(guard.max_density_deviation), "", positive,
+                 "stop the run as unstable if max |rho - rho0|/rho0 exceeds this"),
+      number_key(SPH_KEY(analysis.average_from), "time", finite,
+                 "start of the averaging window; negative = detect the steady state (MSER)"),
+  };
+}
+
+#undef SPH_KEY
+
+bool within(const Bounds& b, double x) {
+  if (std::isnan(x)) return false;
+  if (std::isinf(x)) return x > 0 && b.infinity_allowed;
+  const bool above = b.min_open ? x > b.min : x >= b.min;
+  const bool below = b.max_open ? x < b.max : x <= b.max;
+  return above && below;
+}
+
+std::string bounds_phrase(const Bounds& b) {
+  const bool has_min = std::isfinite(b.min);
+  const bool has_max = std::isfinite(b.max);
+  std::string phrase;
+  if (has_min && has_max) {
+    phrase = fmt::format("in {}{}, {}{}", b.min_open ? '(' : '[', b.min, b.max,
+                         b.max_open ? ')' : ']');
+  } else if (has_min) {
+    phrase = fmt::format("{} {}", b.min_open ? ">" : ">=", b.min);
+  } else if (has_max) {
+    phrase = fmt::format("{} {}", b.max_open ? "<" : "<=", b.max);
+  } else {
+    phrase = "a finite number";
+  }
+  if (b.infinity_allowed) phrase += " or inf";
+  return phrase;
+}
+
+std::string quoted_list(const std::vector<std::string>& words) {
+  std::string list;
+  for (const std::string& w : words) list += (list.empty() ? "\"" : ", \"") + w + "\"";
+  return list;
+}
+
+std::string_view type_name(KeyType type) {
+  switch (type) {
+    case KeyType::number: return "number";
+    case KeyType::integer: return "integer";
+    case KeyType::vector2: return "[number, number]";
+    case KeyType::word: return "word";
+  }
+  return "?";
+}
+
+constexpr auto max_toml_integer = static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max());
+
+}  // namespace
+
+std::string_view to_string(KernelType value) { return word_of(value); }
+std::string_view to_string(EosType value) { return word_of(value); }
+std::string_view to_string(IntegratorType value) { return word_of(value); }
+std::string_view to_string(WallPressure value) { return word_of(value); }
+std::string_view to_string(LatticePlacement value) { return word_of(value); }
+
+std::optional<KernelType> parse_kernel_type(std::string_view w) { return value_of<KernelType>(w); }
+std::optional<EosType> parse_eos_type(std::string_view w) { return value_of<EosType>(w); }
+std::optional<IntegratorType> parse_integrator_type(std::string_view w) {
+  return value_of<IntegratorType>(w);
+}
+std::optional<WallPressure> parse_wall_pressure(std::string_view w) {
+  return value_of<WallPressure>(w);
+}
+std::optional<LatticePlacement> parse_lattice_placement(std::string_view w) {
+  return value_of<LatticePlacement>(w);
+}
+
+std::string_view CaseKey::table() const {
+  return std::string_view(name).substr(0, name.find('.'));
+}
+
+std::string_view CaseKey::leaf() const {
+  return std::string_view(name).substr(name.find('.') + 1);
+}
+
+const std::vector<CaseKey>& case_keys() {
+  static const std::vector<CaseKey> keys = make_case_keys();
+  return keys;
+}
+
+const std::vector<std::string>& case_tables() {
+  static const std::vector<std::string> tables = [] {
+    std::vector<std::string> names;
+    for (const CaseKey& key : case_keys())
+      if (names.empty() || names.back() != key.table()) names.emplace_back(key.table());
+    return names;
+  }();
+  return tables;
+}
+
+const std::vector<std::string>& case_key_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> all;
+    for (const CaseKey& key : case_keys()) all.push_back(key.name);
+    return all;
+  }();
+  return names;
+}
+
+const CaseKey* find_case_key(std::string_view name) {
+  for (const CaseKey& key : case_keys())
+    if (key.name == name) return &key;
+  return nullptr;
+}
+
+std::string allowed_values(const CaseKey& key) {
+  switch (key.type) {
+    case KeyType::number: return bounds_phrase(key.bounds);
+    case KeyType::integer: return "an integer >= 0";
+    case KeyType::vector2: return "an array of two finite numbers";
+    case KeyType::word: return "one of " + quoted_list(key.choices);
+  }
+  return "?";
+}
+
+std::optional<std::string> check_value(const CaseKey& key, const KeyValue& value) {
+  const auto problem = [&] {
+    return fmt::format("must be {}, got {}", allowed_values(key), toml_value_text(value));
+  };
+  switch (key.type) {
+    case KeyType::number:
+      if (!within(key.bounds, std::get<double>(value))) return problem();
+      break;
+    case KeyType::integer:
+      // TOML integers are signed 64-bit: a larger seed could not be written back.
+      if (std::get<std::uint64_t>(value) > max_toml_integer) return problem();
+      break;
+    case KeyType::vector2:
+      for (double component : std::get<std::array<double, 2>>(value))
+        if (!within(key.bounds, component)) return problem();
+      break;
+    case KeyType::word: {
+      const std::string& word = std::get<std::string>(value);
+      if (std::find(key.choices.begin(), key.choices.end(), word) != key.choices.end()) break;
+      std::string message = problem();
+      if (auto near = did_you_mean(word, key.choices))
+        message += fmt::format("; did you mean \"{}\"?", *near);
+      return message;
+    }
+  }
+  return std::nullopt;
+}
+
+std::string toml_number_text(double value) {
+  std::string text = fmt::format("{}", value);  // shortest decimal that round-trips; inf, nan
+  if (text.find_first_not_of("-0123456789") == std::string::npos) text += ".0";
+  return text;
+}
+
+std::string toml_value_text(const KeyValue& value) {
+  struct Visitor {
+    std::string operator()(double x) const { return toml_number_text(x); }
+    std::string operator()(std::uint64_t n) const { return fmt::format("{}", n); }
+    std::string operator()(const std::array<double, 2>& v) const {
+      return fmt::format("[{}, {}]", toml_number_text(v[0]), toml_number_text(v[1]));
+    }
+    std::string operator()(const std::string& s) const {
+      // toml++ quotes and escapes; no literal 'strings', so the text reads the same everywhere.
+      std::ostringstream out;
+      out << toml::toml_formatter{toml::value<std::string>(s), toml::format_flags::none};
+      return out.str();
+    }
+  };
+  return std::visit(Visitor{}, value);
+}
+
+std::string case_keys_markdown() {
+  // A '|' inside a cell would end it ("max |rho - rho0|").
+  const auto cell = [](std::string text) {
+    for (std::size_t at = text.find('|'); at != std::string::npos; at = text.find('|', at + 2))
+      text.replace(at, 1, "\\|");
+    return text;
+  };
+  const CaseConfig defaults{};
+  std::string text;
+  std::string_view current_table;
+  for (const CaseKey& key : case_keys()) {
+    if (key.table() != current_table) {
+      current_table = key.table();
+      text += fmt::format("{}### `[{}]`\n\n", text.empty() ? "" : "\n", current_table);
+      text += "| key | type | default | unit | allowed | description |\n";
+      text += "| --- | --- | --- | --- | --- | --- |\n";
+    }
+    text += fmt::format("| `{}` | {} | `{}` | {} | {} | {} |\n", key.name, type_name(key.type),
+                        toml_value_text(key.get(defaults)), key.unit.empty() ? "-" : key.unit,
+                        cell(allowed_values(key)), cell(key.description));
+  }
+  return text;
+}
+
+}  // namespace sph

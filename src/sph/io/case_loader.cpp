@@ -1,0 +1,356 @@
+#include "sph/io/case_loader.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "sph/core/error.hpp"
+#include "sph/io/case_keys.hpp"
+#include "sph/io/did_you_mean.hpp"
+
+namespace sph {
+namespace {
+
+/// The line and column at which each key was set in the file, for cross-key messages.
+using Origins = std::map<std::string, toml::source_position, std::less<>>;
+
+/// The metadata table our writer emits ([sphlab] version = "..."); accepted and ignored.
+constexpr std::string_view metadata_table = "sphlab";
+
+[[noreturn]] void fail(const std::string& source, const toml::source_position& at,
+                       const std::string& message) {
+  if (at) throw InputError(fmt::format("error: {}:{}:{}: {}", source, at.line, at.column, message));
+  throw InputError(fmt::format("error: {}: {}", source, message));
+}
+
+[[noreturn]] void fail(const std::string& source, const std::string& message) {
+  fail(source, toml::source_position{}, message);
+}
+
+// ---- describing what the user wrote ----
+
+std::string_view toml_type_name(const toml::node& node) {
+  switch (node.type()) {
+    case toml::node_type::string: return "string";
+    case toml::node_type::integer: return "integer";
+    case toml::node_type::floating_point: return "float";
+    case toml::node_type::boolean: return "boolean";
+    case toml::node_type::date: return "date";
+    case toml::node_type::time: return "time";
+    case toml::node_type::date_time: return "date-time";
+    case toml::node_type::array: return "array";
+    case toml::node_type::table: return "table";
+    case toml::node_type::none: break;
+  }
+  return "nothing";
+}
+
+/// "string \"0.02\"", "float 1.5", "array [ 1, 2 ]", "table": the type and, for values, the
+/// value as TOML (shortened, since it is quoted back in a one-line message).
+std::string describe(const toml::node& node) {
+  if (node.is_table()) return "table";
+  std::string value;
+  if (const auto* f = node.as_floating_point()) {
+    value = toml_number_text(f->get());  // shortest form: "0.1", not toml++'s 17 digits
+  } else {
+    std::ostringstream text;
+    text << toml::toml_formatter{node, toml::format_flags::none};
+    value = text.str();
+  }
+  constexpr std::size_t max_chars = 60;
+  if (value.size() > max_chars) value = value.substr(0, max_chars) + "...";
+  std::replace(value.begin(), value.end(), '\n', ' ');
+  return fmt::format("{} {}", toml_type_name(node), value);
+}
+
+// ---- did-you-mean over tables and keys ----
+
+std::string suggestion(std::string_view name, bool is_table) {
+  std::optional<std::string> near;
+  if (is_table && name.find('.') == std::string_view::npos) {
+    near = did_you_mean(name, case_tables());
+  } else {
+    near = did_you_mean(name, case_key_names());
+    if (!near) {
+      // Right key, wrong table ("fluid.dt", "dt"): match the last component alone, without
+      // the floor of 2 edits, or "a" would suggest every two-letter key.
+      static const std::vector<std::string> leaves = [] {
+        std::vector<std::string> all;
+        for (const CaseKey& key : case_keys()) all.emplace_back(key.leaf());
+        return all;
+      }();
+      const std::string_view leaf = name.substr(name.rfind('.') + 1);
+      if (auto near_leaf = did_you_mean(leaf, leaves, 0)) {
+        const auto index = std::find(leaves.begin(), leaves.end(), *near_leaf) - leaves.begin();
+        near = case_keys()[static_cast<std::size_t>(index)].name;
+      }
+    }
+  }
+  return near ? fmt::format("; did you mean '{}'?", *near) : std::string();
+}
+
+// ---- reading one key's value ----
+
+/// The TOML node as the key's type, or the type error ("must be a number, got ...").
+std::optional<KeyValue> convert(const CaseKey& key, const toml::node& node, std::string& error) {
+  const auto as_number = [](const toml::node& n) -> std::optional<double> {
+    if (const auto* f = n.as_floating_point()) return f->get();
+    if (const auto* i = n.as_integer()) return static_cast<double>(i->get());  // ints accepted
+    return std::nullopt;
+  };
+  switch (key.type) {
+    case KeyType::number:
+      if (auto x = as_number(node)) return KeyValue{*x};
+      error = "must be a number";
+      break;
+    case KeyType::integer:
+      if (const auto* i = node.as_integer()) {
+        if (i->get() >= 0) return KeyValue{static_cast<std::uint64_t>(i->get())};
+        error = fmt::format("must be {}", allowed_values(key));
+      } else {
+        error = "must be an integer";
+      }
+      break;
+    case KeyType::vector2:
+      if (const auto* array = node.as_array(); array && array->size() == 2) {
+        auto x = as_number(*array->get(0));
+        auto y = as_number(*array->get(1));
+        if (x && y) return KeyValue{std::array<double, 2>{*x, *y}};
+      }
+      error = "must be an array of two numbers [x, y]";
+      break;
+    case KeyType::word:
+      if (const auto* s = node.as_string()) return KeyValue{s->get()};
+      error = fmt::format("must be a string, {}", allowed_values(key));
+      break;
+  }
+  error = fmt::format("'{}' {}, got {}", key.name, error, describe(node));
+  return std::nullopt;
+}
+
+/// Sets one key from a TOML node, or throws naming `source` and `at`.
+void apply_value(CaseConfig& config, const CaseKey& key, const toml::node& node,
+                 const std::string& source, const toml::source_position& at) {
+  std::string error;
+  const std::optional<KeyValue> value = convert(key, node, error);
+  if (!value) fail(source, at, error);
+  if (auto problem = check_value(key, *value)) fail(source, at, fmt::format("'{}' {}", key.name, *problem));
+  key.set(config, *value);
+}
+
+// ---- the file: entries in file order ----
+
+/// One thing the file says: a key (known or not) or a table that is not one of ours.
+struct Entry {
+  toml::source_position at;
+  std::string path;  ///< dotted
+  const toml::node* node;
+  bool top_level;
+};
+
+bool before(const toml::source_position& a, const toml::source_position& b) {
+  return a.line != b.line ? a.line < b.line : a.column < b.column;
+}
+
+/// Flattens the document to its keys. toml::table is ordered by key, not by position, so the
+/// entries are sorted back into file order to make "the first error" the first in the file.
+std::vector<Entry> entries_in_file_order(const toml::table& root) {
+  const auto position = [](const toml::key& key, const toml::node& node) {
+    return node.is_table() ? node.source().begin : key.source().begin;  // a table: its header
+  };
+  std::vector<Entry> entries;
+  for (const auto& [key, node] : root) {
+    const std::string name(key.str());
+    const bool known_table =
+        std::find(case_tables().begin(), case_tables().end(), name) != case_tables().end();
+    if (const auto* table = node.as_table(); table && known_table) {
+      for (const auto& [inner_key, inner] : *table)
+        entries.push_back({position(inner_key, inner), name + "." + std::string(inner_key.str()),
+                           &inner, false});
+    } else if (!(node.is_table() && name == metadata_table)) {
+      entries.push_back({position(key, node), name, &node, true});
+    }
+  }
+  std::stable_sort(entries.begin(), entries.end(),
+                   [](const Entry& a, const Entry& b) { return before(a.at, b.at); });
+  return entries;
+}
+
+void apply_entry(CaseConfig& config, const Entry& entry, const std::string& source) {
+  const std::string& path = entry.path;
+  const CaseKey* key = entry.top_level ? nullptr : find_case_key(path);
+  if (key != nullptr) return apply_value(config, *key, *entry.node, source, entry.at);
+
+  const bool is_table_name =
+      std::find(case_tables().begin(), case_tables().end(), path) != case_tables().end();
+  if (is_table_name || path == metadata_table)
+    fail(source, entry.at, fmt::format("'{}' must be a table, got {}", path, describe(*entry.node)));
+  if (entry.top_level && find_case_key(path) != nullptr)
+    fail(source, entry.at,
+         fmt::format("the quoted key \"{}\" is a top-level key; write {} without quotes", path, path));
+  const bool is_table = entry.node->is_table();
+  fail(source, entry.at,
+       fmt::format("unknown {} '{}'{}", is_table ? "table" : "key", path, suggestion(path, is_table)));
+}
+
+// ---- checks that involve several keys ----
+
+/// "'domain.length' = 6.1 (line 3)": a key, its value, and where it came from when known.
+std::string key_text(std::string_view name, const CaseConfig& config, const Origins* origins) {
+  std::string text = fmt::format("'{}' = {}", name, toml_value_text(find_case_key(name)->get(config)));
+  if (origins != nullptr) {
+    const auto it = origins->find(name);
+    text += it != origins->end() ? fmt::format(" (line {})", it->second.line) : " (default)";
+  }
+  return text;
+}
+
+struct CrossCheck {
+  std::array<std::string_view, 2> keys;  ///< the first is the one the message points at
+  std::function<std::optional<std::string>(const CaseConfig&, const Origins*)> problem;
+};
+
+const std::vector<CrossCheck>& cross_checks() {
+  static const std::vector<CrossCheck> checks{
+      {{"domain.width", "domain.spacing"},
+       [](const CaseConfig& c, const Origins* o) -> std::optional<std::string> {
+         // Fewer than 4 lattice spacings between the walls leaves no bulk fluid at all.
+         if (c.domain.width >= 4.0 * c.domain.spacing) return std::nullopt;
+         return fmt::format("{} must be at least 4 times {}", key_text("domain.width", c, o),
+                            key_text("domain.spacing", c, o));
+       }},
+      {{"domain.length", "domain.spacing"},
+       [](const CaseConfig& c, const Origins* o) -> std::optional<std::string> {
+         // Each lattice column holds H/a particles a apart; the column only closes across the
+         // periodic boundary if H/a is whole. 1e-9 relative absorbs decimal round-off
+         // (6/0.3 = 20.000000000000004) while catching any real mismatch.
+         const double columns = c.domain.length / c.domain.spacing;
+         const double whole = std::round(columns);
+         if (whole >= 1.0 && std::abs(columns - whole) <= 1e-9 * whole) return std::nullopt;
+         return fmt::format(
+             "{} must be a whole multiple of {} (within 1e-9 relative) so that the lattice is "
+             "periodic in y; the ratio is {}",
+             key_text("domain.length", c, o), key_text("domain.spacing", c, o), columns);
+       }},
+  };
+  return checks;
+}
+
+void validate(const CaseConfig& config, const std::string& source, const Origins* origins) {
+  for (const CaseKey& key : case_keys())
+    if (auto problem = check_value(key, key.get(config)))
+      fail(source, fmt::format("'{}' {}", key.name, *problem));
+  for (const CrossCheck& check : cross_checks()) {
+    const auto problem = check.problem(config, origins);
+    if (!problem) continue;
+    toml::source_position at{};
+    for (std::string_view name : check.keys) {
+      if (origins == nullptr) break;
+      if (const auto it = origins->find(name); it != origins->end()) {
+        at = it->second;
+        break;
+      }
+    }
+    fail(source, at, *problem);
+  }
+}
+
+std::string_view trim(std::string_view text) {
+  const auto first = text.find_first_not_of(" \t");
+  if (first == std::string_view::npos) return {};
+  const auto last = text.find_last_not_of(" \t");
+  return text.substr(first, last - first + 1);
+}
+
+/// `cubic_spline`, `paper`: a word a shell user types without quotes.
+bool is_bare_word(std::string_view text) {
+  return !text.empty() && std::isalpha(static_cast<unsigned char>(text.front())) &&
+         std::all_of(text.begin(), text.end(), [](char ch) {
+           return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' ||
+                  ch == '.';
+         });
+}
+
+}  // namespace
+
+CaseConfig load_case_string(std::string_view toml_text, const std::string& source_name) {
+  toml::table root;
+  try {
+    root = toml::parse(toml_text, std::string_view(source_name));
+  } catch (const toml::parse_error& e) {
+    fail(source_name, e.source().begin, fmt::format("invalid TOML: {}", e.description()));
+  }
+  CaseConfig config;
+  Origins origins;
+  for (const Entry& entry : entries_in_file_order(root)) {
+    apply_entry(config, entry, source_name);
+    origins.emplace(entry.path, entry.at);
+  }
+  validate(config, source_name, &origins);
+  return config;
+}
+
+CaseConfig load_case_file(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) fail(path, "cannot open the case file");
+  std::ostringstream text;
+  text << file.rdbuf();
+  if (file.bad()) fail(path, "cannot read the case file");
+  return load_case_string(text.str(), path);
+}
+
+void apply_override(CaseConfig& config, std::string_view assignment) {
+  const std::string source = fmt::format("--set {}", assignment);
+  const auto equals = assignment.find('=');
+  if (equals == std::string_view::npos)
+    fail(source, "expected key=value, e.g. --set time.dt=0.01");
+  const std::string name(trim(assignment.substr(0, equals)));
+  const std::string_view value_text = trim(assignment.substr(equals + 1));
+  const CaseKey* key = find_case_key(name);
+  if (key == nullptr) fail(source, fmt::format("unknown key '{}'{}", name, suggestion(name, false)));
+  if (value_text.empty()) fail(source, fmt::format("no value given for '{}'", name));
+
+  toml::table parsed;
+  try {
+    parsed = toml::parse("value = " + std::string(value_text));
+  } catch (const toml::parse_error& e) {
+    if (!is_bare_word(value_text))
+      fail(source, fmt::format("cannot read '{}' as a TOML value: {}", value_text, e.description()));
+    parsed.insert_or_assign("value", std::string(value_text));
+  }
+  if (parsed.size() != 1 || !parsed.contains("value"))
+    fail(source, fmt::format("'{}' is not a single TOML value", value_text));
+  apply_value(config, *key, *parsed.get("value"), source, toml::source_position{});
+}
+
+void validate_case(const CaseConfig& config, const std::string& source) {
+  validate(config, source, nullptr);
+}
+
+std::string case_to_toml(const CaseConfig& config, std::string_view version) {
+  std::string text =
+      "# The fully resolved sphlab case: every key, defaults included (docs/config.md).\n";
+  text += fmt::format("[{}]\nversion = {}\n", metadata_table,
+                      toml_value_text(KeyValue{std::string(version)}));
+  std::string_view table;
+  for (const CaseKey& key : case_keys()) {
+    if (key.table() != table) {
+      table = key.table();
+      text += fmt::format("\n[{}]\n", table);
+    }
+    text += fmt::format("{} = {}\n", key.leaf(), toml_value_text(key.get(config)));
+  }
+  return text;
+}
+
+}  // namespace sph

@@ -1,0 +1,41 @@
+#pragma once
+// Case files (TOML) in, resolved configs out. A case starts from the defaults of CaseConfig{}
+// (the paper's Fig. 3 case) and a file or --set overrides change some keys. Validation is
+// strict: unknown keys and tables, wrong types and out-of-range values are errors (with a
+// did-you-mean for misspelt names), because a silently ignored typo in a physics parameter
+// costs a long run. The keys themselves live in one table, sph/io/case_keys.hpp;
+// docs/config.md documents them.
+#include <string>
+#include <string_view>
+
+#include "sph/simulation/case_config.hpp"
+
+namespace sph {
+
+/// Reads and validates a case file. Throws sph::InputError with a message
+/// "error: <path>:<line>:<col>: ..." (or "error: <path>: ..." where no position is known)
+/// for the first problem in file order: unreadable file, malformed TOML, unknown key or table,
+/// wrong type, value out of range; then for the cross-key checks of validate_case.
+CaseConfig load_case_file(const std::string& path);
+
+/// As load_case_file, for TOML text; `source_name` names it in messages.
+CaseConfig load_case_string(std::string_view toml_text, const std::string& source_name);
+
+/// Applies one `--set key=value` override. The value is read as a TOML value
+/// (`time.dt=0.01`, `fluid.body_force=[0,1e-3]`, `walls.beta_max=inf`, `kernel.type="cubic_spline"`);
+/// a bare word that is not TOML is taken as a string (`kernel.type=cubic_spline`). Same
+/// per-key validation as a file; messages start "error: --set <assignment>: ". Cross-key checks
+/// are left to validate_case, to be called once after all overrides.
+void apply_override(CaseConfig& config, std::string_view assignment);
+
+/// Checks every key's range and the checks that involve several keys (domain.width at least
+/// 4 spacings, domain.length a whole multiple of domain.spacing). Throws sph::InputError
+/// "error: <source>: ..." naming the keys and their values.
+void validate_case(const CaseConfig& config, const std::string& source);
+
+/// The fully resolved case as TOML: a [sphlab] table with `version` first, then every key of
+/// every table in the order of case_keys(), with values that load back exactly
+/// (load_case_string(case_to_toml(c, v), ...) == c).
+std::string case_to_toml(const CaseConfig& config, std::string_view version);
+
+}  // namespace sph

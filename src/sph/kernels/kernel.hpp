@@ -1,0 +1,35 @@
+#pragma once
+// One interface for all kernels: a kernel is a value with W(r), dW_dr(r), dW_dr_over_r(r),
+// h() and support(), built from its support radius (the cut-off). The choice is made once,
+// when a case is loaded (std::variant), and the hot loops are instantiated per kernel type.
+#include <concepts>
+#include <variant>
+
+#include "sph/kernels/cubic_spline.hpp"
+#include "sph/kernels/quintic.hpp"
+#include "sph/kernels/wendland_c2.hpp"
+#include "sph/simulation/case_config.hpp"
+
+namespace sph {
+
+template <class K>
+concept SmoothingKernel = requires(const K k, double r) {
+  { k.W(r) } -> std::convertible_to<double>;
+  { k.dW_dr(r) } -> std::convertible_to<double>;
+  { k.dW_dr_over_r(r) } -> std::convertible_to<double>;
+  { k.h() } -> std::convertible_to<double>;
+  { k.support() } -> std::convertible_to<double>;
+};
+
+using AnyKernel = std::variant<QuinticKernel, CubicSplineKernel, WendlandC2Kernel>;
+
+inline AnyKernel make_kernel(KernelType type, double cutoff) {
+  switch (type) {
+    case KernelType::cubic_spline: return CubicSplineKernel(cutoff);
+    case KernelType::wendland_c2: return WendlandC2Kernel(cutoff);
+    case KernelType::quintic: break;
+  }
+  return QuinticKernel(cutoff);
+}
+
+}  // namespace sph

@@ -1,0 +1,104 @@
+#include "sph/particles/couette_lattice.hpp"
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+namespace sph {
+
+double Resolution::column_spacing() const { return spacing * std::sqrt(3.0) / 2.0; }
+
+Resolution resolution_of(const CaseConfig& config) {
+  const double scale = config.domain.spacing / config.domain.reference_spacing;
+  return {config.domain.spacing, config.kernel.cutoff * scale, config.fluid.particle_mass * scale * scale};
+}
+
+namespace {
+
+struct Column {
+  double x;
+  bool shifted;  ///< alternate columns are shifted by a/2 in y
+  ParticleKind kind;
+};
+
+/// The x positions of the lattice columns, with the kind of particle each holds.
+std::vector<Column> lattice_columns(const CaseConfig& config) {
+  const Resolution res = resolution_of(config);
+  const double L = config.domain.width, dx = res.column_spacing();
+  // "paper": the lattice starts a/2 inside x = -r_c (r_c of the reference resolution, i.e.
+  // the 760 case's wall thickness): this gives 760, 1710, 3080, 4800 fluid particles at
+  // a = 0.3, 0.2, 0.15, 0.12.
+  double x0 = -config.kernel.cutoff + 0.5 * res.spacing;
+  const long first_fluid = static_cast<long>(std::floor(-x0 / dx)) + 1;
+  long n_fluid_columns = 0;
+  while (x0 + static_cast<double>(first_fluid + n_fluid_columns) * dx < L) ++n_fluid_columns;
+  if (config.domain.lattice == LatticePlacement::centred) {
+    // Same number of fluid columns, centred between the walls.
+    const double start = 0.5 * (L - static_cast<double>(n_fluid_columns - 1) * dx);
+    x0 = start - static_cast<double>(first_fluid) * dx;
+  }
+  std::vector<Column> columns;
+  const long k_min = static_cast<long>(std::floor((-res.cutoff - x0) / dx)) - 1;
+  const long k_max = static_cast<long>(std::ceil((L + res.cutoff - x0) / dx)) + 1;
+  for (long k = k_min; k <= k_max; ++k) {
+    const double x = x0 + static_cast<double>(k) * dx;
+    const bool shifted = ((k % 2) + 2) % 2 == 1;
+    if (x > 0.0 && x < L) columns.push_back({x, shifted, ParticleKind::fluid});
+    else if (x > -res.cutoff && x <= 0.0) columns.push_back({x, shifted, ParticleKind::left_wall});
+    else if (x >= L && x < L + res.cutoff) columns.push_back({x, shifted, ParticleKind::right_wall});
+  }
+  return columns;
+}
+
+std::size_t particles_per_column(const CaseConfig& config) {
+  return static_cast<std::size_t>(std::llround(config.domain.length / config.domain.spacing));
+}
+
+}  // namespace
+
+std::size_t couette_fluid_count(const CaseConfig& config) {
+  std::size_t n = 0;
+  for (const Column& c : lattice_columns(config))
+    if (c.kind == ParticleKind::fluid) n += particles_per_column(config);
+  return n;
+}
+
+Particles make_couette_lattice(const CaseConfig& config) {
+  const Resolution res = resolution_of(config);
+  const double L = config.domain.width, H = config.domain.length, a = res.spacing;
+  const std::vector<Column> columns = lattice_columns(config);
+  const std::size_t per_column = particles_per_column(config);
+
+  Particles particles;
+  particles.mass = res.mass;
+  particles.resize(columns.size() * per_column);
+  std::size_t next_fluid = 0;
+  std::size_t next_boundary = couette_fluid_count(config);
+  particles.n_fluid = next_boundary;
+  std::int32_t lattice_index = 0;
+  for (const Column& column : columns) {
+    for (std::size_t row = 0; row < per_column; ++row, ++lattice_index) {
+      const std::size_t i = column.kind == ParticleKind::fluid ? next_fluid++ : next_boundary++;
+      particles.x[i] = column.x;
+      particles.y[i] = (static_cast<double>(row) + (column.shifted ? 0.5 : 0.0)) * a;
+      particles.y_wall0[i] = particles.y[i];
+      particles.kind[i] = column.kind;
+      particles.id[i] = lattice_index;
+      if (column.kind == ParticleKind::left_wall) particles.wall_distance[i] = -column.x;
+      if (column.kind == ParticleKind::right_wall) particles.wall_distance[i] = column.x - L;
+    }
+  }
+  if (config.initial.perturbation > 0.0) {
+    // Seeded, so a perturbed run is as reproducible as an unperturbed one (SPEC 4, caution 1).
+    std::mt19937_64 engine(config.initial.seed);
+    std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+    const double amplitude = config.initial.perturbation * a;
+    for (std::size_t i = 0; i < particles.n_fluid; ++i) {
+      particles.x[i] += amplitude * uniform(engine);
+      particles.y[i] = std::fmod(particles.y[i] + amplitude * uniform(engine) + H, H);
+    }
+  }
+  return particles;
+}
+
+}  // namespace sph

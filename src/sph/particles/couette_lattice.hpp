@@ -1,0 +1,31 @@
+#pragma once
+// The paper's initial state (section 2, SPEC 2): one hexagonal lattice laid over walls and
+// fluid; fluid particles lie between the wall planes x = 0 and x = L, boundary particles
+// within one cut-off beyond them.
+#include <cstddef>
+
+#include "sph/particles/particles.hpp"
+#include "sph/simulation/case_config.hpp"
+
+namespace sph {
+
+/// Lengths and mass at the case's resolution. The paper shrinks spacing, smoothing length and
+/// mass together (section 2.2) and reports in the units of the 760 case: we simulate directly
+/// in those units, so only the cut-off and the mass scale with spacing/reference_spacing.
+struct Resolution {
+  double spacing;  ///< a
+  double cutoff;   ///< r_c at this resolution
+  double mass;     ///< particle mass at this resolution
+  double column_spacing() const;  ///< a sqrt(3)/2, the distance between lattice columns
+};
+
+Resolution resolution_of(const CaseConfig& config);
+
+/// Builds fluid and boundary particles at rest (velocities zero, wall velocities applied by
+/// the simulation), with the optional seeded random displacement of the fluid particles.
+Particles make_couette_lattice(const CaseConfig& config);
+
+/// Number of fluid particles the case produces, without building it.
+std::size_t couette_fluid_count(const CaseConfig& config);
+
+}  // namespace sph

@@ -1,0 +1,26 @@
+#include "sph/particles/particles.hpp"
+
+namespace sph {
+
+namespace {
+template <class T>
+void permute(std::vector<T>& values, const std::vector<std::int32_t>& order, std::vector<T>& scratch) {
+  scratch.resize(values.size());
+  for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = values[static_cast<std::size_t>(order[k])];
+  values.swap(scratch);
+}
+}  // namespace
+
+void permute_particles(Particles& particles, const std::vector<std::int32_t>& order) {
+  // thread_local scratch: re-sorting allocates nothing after the first call.
+  thread_local std::vector<double> scratch_d;
+  thread_local std::vector<ParticleKind> scratch_k;
+  thread_local std::vector<std::int32_t> scratch_i;
+  for (auto* v : {&particles.x, &particles.y, &particles.vx, &particles.vy, &particles.ax, &particles.ay,
+                  &particles.rho, &particles.p, &particles.y_wall0, &particles.wall_distance})
+    permute(*v, order, scratch_d);
+  permute(particles.kind, order, scratch_k);
+  permute(particles.id, order, scratch_i);
+}
+
+}  // namespace sph

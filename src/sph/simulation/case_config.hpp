@@ -1,0 +1,101 @@
+#pragma once
+// The fully resolved description of one Couette case: what a case file (TOML) and --set
+// overrides produce, and what a run directory's config.toml records. Every key is documented
+// in docs/config.md with its unit and default. Defaults are the paper's Fig. 3 case
+// (Zhou, Ge & Li 2013, section 2.1), in the paper's reduced units (r_c = 1, m = 1, nu0 = 1
+// at the reference spacing 0.3).
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <string>
+
+namespace sph {
+
+enum class KernelType { quintic, cubic_spline, wendland_c2 };
+enum class EosType { linear, tait };
+enum class IntegratorType { euler, symplectic_euler, velocity_verlet };
+/// How boundary particles get the density/pressure seen by fluid particles.
+///  summation: boundary particles compute the summation density of eq. (4) like fluid ones;
+///  neumann:   a boundary particle takes the pressure and density of the fluid particle it
+///             interacts with (zero normal pressure gradient, the paper's section 1.2).
+enum class WallPressure { summation, neumann };
+/// Where the lattice columns sit: "paper" lays one lattice from a/2 inside x = -1 (SPEC 2),
+/// "centred" centres the fluid columns between the walls.
+enum class LatticePlacement { paper, centred };
+
+struct DomainConfig {
+  double width = 10.0;             ///< L, wall-to-wall distance (x)                  [length]
+  double length = 6.0;             ///< H, periodic length (y)                         [length]
+  double spacing = 0.3;            ///< a, initial lattice spacing                      [length]
+  double reference_spacing = 0.3;  ///< spacing at which kernel.cutoff and particle_mass hold
+  LatticePlacement lattice = LatticePlacement::paper;
+};
+
+struct FluidConfig {
+  double density = 12.78;     ///< rho0, reference density (mu0 = rho0 nu0)         [mass/length^2]
+  double viscosity = 1.0;     ///< nu0, kinematic viscosity                          [length^2/time]
+  double stiffness = 1.625;   ///< K in P = K rho (eq. 6), K = c^2                   [length^2/time^2]
+  std::array<double, 2> body_force{0.0, 0.0};  ///< g = [gx, gy]                     [length/time^2]
+  EosType eos = EosType::linear;
+  double tait_gamma = 7.0;    ///< exponent of the Tait EOS (eos = "tait")
+  double particle_mass = 1.0; ///< particle mass at the reference spacing            [mass]
+};
+
+struct KernelConfig {
+  KernelType type = KernelType::quintic;
+  double cutoff = 1.0;  ///< r_c, kernel support radius at the reference spacing     [length]
+};
+
+struct WallsConfig {
+  double left_velocity = 0.0;    ///< final y-velocity of the wall at x = 0          [length/time]
+  double right_velocity = 0.2;   ///< final y-velocity of the wall at x = L          [length/time]
+  double ramp_time = 0.0;        ///< linear ramp from 0 to the final velocity; 0 = at once
+  double beta_max = std::numeric_limits<double>::infinity();  ///< cap on 1 + d_j/d_i (eq. 8)
+  WallPressure pressure = WallPressure::summation;
+};
+
+struct TimeConfig {
+  double dt = 0.02;
+  double end = 200.0;
+  IntegratorType integrator = IntegratorType::euler;
+};
+
+struct InitialConfig {
+  double perturbation = 0.0;  ///< random displacement amplitude of fluid particles, in spacings
+  std::uint64_t seed = 1;     ///< seed of that perturbation
+};
+
+struct OutputConfig {
+  double every = 1.0;              ///< time between rows of timeseries.csv
+  double profiles_every = 10.0;    ///< time between profiles in profiles.csv
+  double snapshots_every = 50.0;   ///< time between VTU snapshots; 0 = first and last only
+  double checkpoint_every = 100.0; ///< time between checkpoints; 0 = only at the end
+};
+
+struct NeighborsConfig {
+  double skin = 0.1;  ///< Verlet skin added to the cut-off, in units of the cut-off
+};
+
+struct GuardConfig {
+  double max_density_deviation = 0.5;  ///< stop if max |rho - rho0|/rho0 exceeds this
+};
+
+struct AnalysisConfig {
+  /// start of the averaging window; a negative value means "detect steady state" (MSER)
+  double average_from = -1.0;
+};
+
+struct CaseConfig {
+  DomainConfig domain;
+  FluidConfig fluid;
+  KernelConfig kernel;
+  WallsConfig walls;
+  TimeConfig time;
+  InitialConfig initial;
+  OutputConfig output;
+  NeighborsConfig neighbors;
+  GuardConfig guard;
+  AnalysisConfig analysis;
+};
+
+}  // namespace sph

@@ -1,0 +1,308 @@
+#include "sph/simulation/run_case.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <fmt/format.h>
+#include <omp.h>
+#include <ostream>
+#include <unistd.h>
+
+#include "sph/analysis/advice.hpp"
+#include "sph/analysis/run_summary.hpp"
+#include "sph/analysis/series_solution.hpp"
+#include "sph/analysis/velocity_profile.hpp"
+#include "sph/core/error.hpp"
+#include "sph/core/version.hpp"
+#include "sph/io/atomic_file.hpp"
+#include "sph/io/case_keys.hpp"
+#include "sph/io/case_loader.hpp"
+#include "sph/io/csv_reader.hpp"
+#include "sph/io/csv_writer.hpp"
+#include "sph/io/vtu_writer.hpp"
+#include "sph/simulation/observation.hpp"
+#include "sph/simulation/plot.hpp"
+#include "sph/simulation/simulation.hpp"
+#include "sph/simulation/state_checkpoint.hpp"
+
+namespace sph {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::vector<std::string> timeseries_columns{
+    "t",           "wall_fx",          "wall_fy",           "tau",
+    "mu_ratio",    "kinetic_energy",   "momentum_x",        "momentum_y",
+    "density_deviation", "dissipation_nominal", "dissipation_total", "dissipation_theoretical",
+    "rightmost_fx", "rightmost_fy",    "rightmost_x",       "rightmost_vy",
+    "rightmost_v_series", "left_wall_fx", "left_wall_fy",   "wall_velocity",
+    "max_speed",   "profile_error"};
+
+const std::vector<std::string> profile_columns{"t", "x", "v_sph", "v_series", "particles"};
+
+/// Steps between two events of a schedule given in time units; 0 = never (but at the end).
+std::int64_t every_steps(double interval, double dt) {
+  if (interval <= 0.0) return 0;
+  return std::max<std::int64_t>(1, std::llround(interval / dt));
+}
+
+bool due(std::int64_t step, std::int64_t every, std::int64_t last_step) {
+  return step == last_step || (every > 0 && step % every == 0);
+}
+
+std::string format_duration(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0) return "--:--";
+  const auto s = static_cast<long>(seconds + 0.5);
+  return s >= 3600 ? fmt::format("{}:{:02}:{:02}", s / 3600, (s / 60) % 60, s % 60)
+                   : fmt::format("{}:{:02}", s / 60, s % 60);
+}
+
+/// The progress line on stderr: time, percent, particle-steps per second, time left.
+class Progress {
+ public:
+  Progress(bool enabled, std::int64_t first_step, std::int64_t last_step, std::size_t particles)
+      : enabled_(enabled), tty_(isatty(STDERR_FILENO) != 0), first_(first_step), last_(last_step),
+        particles_(particles), start_(clock::now()), shown_(start_) {}
+
+  void update(std::int64_t step, double t, bool force = false) {
+    if (!enabled_) return;
+    const auto now = clock::now();
+    const double since = std::chrono::duration<double>(now - shown_).count();
+    if (!force && since < (tty_ ? 0.5 : 30.0)) return;
+    shown_ = now;
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    const double done = static_cast<double>(step - first_);
+    const double rate = elapsed > 0 ? done * static_cast<double>(particles_) / elapsed : 0.0;
+    const double left = done > 0 ? elapsed * static_cast<double>(last_ - step) / done : NAN;
+    const double percent = last_ > 0 ? 100.0 * static_cast<double>(step) / static_cast<double>(last_) : 100.0;
+    fmt::print(stderr, "{}t = {:.6g} ({:5.1f}%)  {:.3g} particle-steps/s  {} left{}", tty_ ? "\r" : "", t, percent,
+               rate, format_duration(left), tty_ ? "   " : "\n");
+    std::fflush(stderr);
+  }
+  void finish() {
+    if (enabled_ && tty_) fmt::print(stderr, "\n");
+  }
+
+ private:
+  using clock = std::chrono::steady_clock;
+  bool enabled_, tty_;
+  std::int64_t first_, last_;
+  std::size_t particles_;
+  clock::time_point start_, shown_;
+};
+
+/// Everything written during the run, in one place.
+class RunWriter {
+ public:
+  RunWriter(const Simulation& sim, const fs::path& dir, std::optional<double> resume_time)
+      : sim_(sim), dir_(dir),
+        timeseries_(resume_time ? CsvWriter::resume(dir / "timeseries.csv", timeseries_columns, resume_time)
+                                : CsvWriter::create(dir / "timeseries.csv", timeseries_columns)),
+        profiles_(resume_time ? CsvWriter::resume(dir / "profiles.csv", profile_columns, resume_time)
+                              : CsvWriter::create(dir / "profiles.csv", profile_columns)),
+        snapshots_(resume_time ? PvdCollection::resume(dir / "particles.pvd", resume_time)
+                               : PvdCollection(dir / "particles.pvd")) {
+    const Particles& p = sim.particles();
+    const CaseConfig& c = sim.config();
+    edges_ = column_bin_edges(std::span<const double>(p.x.data(), p.n_fluid), c.domain.width,
+                              0.25 * resolution_of(c).column_spacing());
+    left_ = {c.walls.left_velocity, c.walls.ramp_time};
+    right_ = {c.walls.right_velocity, c.walls.ramp_time};
+  }
+
+  [[nodiscard]] double series(double x, double t) const {
+    const CaseConfig& c = sim_.config();
+    return couette_series_velocity(std::clamp(x, 0.0, c.domain.width), t, c.domain.width, c.fluid.viscosity, left_,
+                                   right_);
+  }
+
+  void timeseries_row() {
+    const Observation o = observe(sim_);
+    const double t = o.t;
+    const double v_series_tracked = series(o.tracked_x, t);
+    const double V = right_wall_drives(sim_.config()) ? sim_.right_wall().velocity(t) : sim_.left_wall().velocity(t);
+    // RMS difference of the binned profile from the series solution, relative to the wall speed.
+    double sum2 = 0.0;
+    const auto bins = velocity_profile(sim_.particles(), edges_);
+    for (const auto& b : bins) sum2 += std::pow(b.v_mean - series(b.x, t), 2);
+    const double vmax = std::max(std::abs(sim_.left_wall().velocity(t)), std::abs(sim_.right_wall().velocity(t)));
+    const std::optional<double> profile_error =
+        vmax > 0.0 && !bins.empty() ? std::optional(std::sqrt(sum2 / static_cast<double>(bins.size())) / vmax)
+                                    : std::nullopt;
+    timeseries_.add(t).add(o.wall_force.x).add(o.wall_force.y).add(o.tau).add(o.mu_ratio).add(o.kinetic_energy);
+    timeseries_.add(o.momentum.x).add(o.momentum.y).add(o.density_deviation).add(o.dissipation_nominal);
+    timeseries_.add(o.dissipation_total).add(o.dissipation_theoretical).add(o.tracked_boundary_force.x);
+    timeseries_.add(o.tracked_boundary_force.y).add(o.tracked_x).add(o.tracked_vy).add(v_series_tracked);
+    timeseries_.add(o.left_wall_force.x).add(o.left_wall_force.y).add(V).add(o.max_speed).add(profile_error);
+    timeseries_.end_row();
+  }
+
+  void profile_rows() {
+    const double t = sim_.time();
+    for (const auto& b : velocity_profile(sim_.particles(), edges_)) {
+      profiles_.add(t).add(b.x).add(b.v_mean).add(series(b.x, t)).add(b.count);
+      profiles_.end_row();
+    }
+  }
+
+  void snapshot(const std::string& name) {
+    const Particles& p = sim_.particles();
+    fs::create_directories(dir_ / "particles");
+    std::vector<std::int32_t> kind(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) kind[i] = static_cast<std::int32_t>(p.kind[i]);
+    const std::string file = fmt::format("particles/{}.vtu", name);
+    write_vtu(dir_ / file, p.x, p.y,
+              {VtuField::vector("velocity", p.vx, p.vy), VtuField::scalar("density", p.rho),
+               VtuField::scalar("pressure", p.p), VtuField::integer("kind", kind), VtuField::integer("id", p.id)},
+              sim_.time());
+    snapshots_.add(sim_.time(), file);
+  }
+
+  void flush() {
+    timeseries_.sync();
+    profiles_.sync();
+  }
+
+ private:
+  const Simulation& sim_;
+  fs::path dir_;
+  CsvWriter timeseries_, profiles_;
+  PvdCollection snapshots_;
+  std::vector<double> edges_;
+  WallRamp left_, right_;
+};
+
+void prepare_directory(const fs::path& dir, const RunOptions& options) {
+  if (!options.resume && !options.overwrite && fs::exists(dir / "config.toml"))
+    throw InputError(fmt::format("error: run directory {} already holds a run; use `sphlab run --resume {}` to continue "
+                                 "it or --overwrite to replace it",
+                                 dir.string(), dir.string()));
+  fs::create_directories(dir);
+  if (options.overwrite && !options.resume)
+    for (const char* stale : {"summary.json", "checkpoint.bin", "profiles.png", "particles.pvd", "failed_state.bin"})
+      fs::remove(dir / stale);
+}
+
+}  // namespace
+
+void check_time_step(const CaseConfig& config, bool allow_unstable, double max_initial_acceleration) {
+  Advice a = advise(config);
+  const double g = std::hypot(config.fluid.body_force[0], config.fluid.body_force[1]);
+  a.limits = stability_limits(a.h, std::sqrt(config.fluid.stiffness), config.fluid.viscosity,
+                              std::max(g, max_initial_acceleration));
+  const StabilityLimit* worst = nullptr;
+  const double excess = worst_limit_excess(a, &worst);
+  if (excess > stability_margin && !allow_unstable)
+    throw InputError(fmt::format(
+        "error: time.dt = {} is {:.3g} times the {} stability limit {} = {:.4g}, more than the allowed margin {}; "
+        "lower time.dt to at most {:.4g} or pass --allow-unstable to run anyway",
+        config.time.dt, excess, worst->name, worst->formula, worst->dt_max, stability_margin,
+        stability_margin * worst->dt_max));
+}
+
+nlohmann::json run_case(const CaseConfig& config, const RunOptions& options, std::ostream& log) {
+  const fs::path dir = options.directory;
+  const Advice advice = advise(config);
+  if (!options.quiet) {
+    log << fmt::format("sphlab {} ({}) — plane Couette flow, {} fluid particles, {} threads\n", version_string,
+                       git_revision, couette_fluid_count(config), omp_get_max_threads());
+    log << format_advice(advice);
+    log.flush();
+  }
+  check_time_step(config, options.allow_unstable, 0.0);
+  prepare_directory(dir, options);
+
+  Simulation sim(config);
+  std::optional<double> resume_time;
+  const fs::path checkpoint = dir / "checkpoint.bin";
+  if (options.resume && fs::exists(checkpoint)) {
+    load_checkpoint(sim, checkpoint);
+    resume_time = sim.time();
+    if (!options.quiet) log << fmt::format("resuming from {} at t = {} (step {})\n", checkpoint.string(), sim.time(),
+                                           sim.step_index());
+  } else {
+    double max_a = 0.0;
+    for (std::size_t i = 0; i < sim.particles().n_fluid; ++i)
+      max_a = std::max(max_a, std::hypot(sim.particles().ax[i], sim.particles().ay[i]));
+    check_time_step(config, options.allow_unstable, max_a);
+  }
+  write_file_atomically(dir / "config.toml", case_to_toml(config, fmt::format("{} ({})", version_string, git_revision)));
+
+  const double dt = config.time.dt;
+  const std::int64_t last = std::llround(config.time.end / dt);
+  const std::int64_t first = sim.step_index();
+  const std::int64_t rows = every_steps(config.output.every, dt), profiles = every_steps(config.output.profiles_every, dt),
+                     snapshots = every_steps(config.output.snapshots_every, dt),
+                     checkpoints = every_steps(config.output.checkpoint_every, dt);
+  RunWriter writer(sim, dir, resume_time);
+  Progress progress(options.progress, first, last, sim.particles().n_fluid);
+  Particles last_good = sim.particles();
+  std::int64_t last_good_step = sim.step_index();
+  const auto start = std::chrono::steady_clock::now();
+
+  auto write_outputs = [&](std::int64_t step) {
+    if (due(step, rows, last)) writer.timeseries_row();
+    if (due(step, profiles, last)) writer.profile_rows();
+    if (due(step, snapshots, last) || step == 0) writer.snapshot(fmt::format("step_{:09}", step));
+    if (due(step, checkpoints, last) && step != first) {
+      writer.flush();
+      sim.rebuild_neighbors();  // an interrupted and an uninterrupted run take the same path
+      save_checkpoint(sim, checkpoint);
+    }
+    last_good = sim.particles();
+    last_good_step = step;
+  };
+
+  try {
+    if (!resume_time) write_outputs(0);
+    while (sim.step_index() < last) {
+      sim.step();
+      const std::int64_t step = sim.step_index();
+      if (due(step, rows, last) || due(step, profiles, last) || due(step, snapshots, last) ||
+          due(step, checkpoints, last))
+        write_outputs(step);
+      progress.update(step, sim.time());
+    }
+  } catch (const InstabilityError& e) {
+    progress.finish();
+    // Keep what was good: the state at the last output, for inspection and --resume-free restarts.
+    Simulation good(config);
+    good.restore(last_good, last_good_step);
+    save_checkpoint(good, dir / "failed_state.bin");
+    throw InstabilityError(fmt::format("{}\nthe last good state (t = {}) is in {}; the outputs up to then are intact",
+                                       e.what(), good.time(), (dir / "failed_state.bin").string()));
+  }
+  progress.update(sim.step_index(), sim.time(), true);
+  progress.finish();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  writer.flush();
+
+  nlohmann::json summary = summarize_timeseries(config, read_csv(dir / "timeseries.csv"));
+  const std::int64_t steps_now = sim.step_index() - first;
+  summary["particles"] = sim.particles().n_fluid;
+  summary["boundary_particles"] = sim.particles().n_boundary();
+  summary["steps"] = sim.step_index();
+  summary["steps_this_invocation"] = steps_now;
+  summary["wall_seconds"] = wall;
+  summary["threads"] = omp_get_max_threads();
+  summary["ns_per_particle_step"] =
+      steps_now > 0 ? nlohmann::json(1e9 * wall / (static_cast<double>(steps_now) * static_cast<double>(sim.particles().n_fluid)))
+                    : nlohmann::json(nullptr);
+  summary["neighbor_rebuilds"] = sim.neighbors().builds();
+  nlohmann::json stages;
+  for (std::size_t s = 0; s < static_cast<std::size_t>(Stage::count); ++s)
+    stages[stage_names[s]] = sim.timers().seconds(static_cast<Stage>(s));
+  summary["stage_seconds"] = stages;
+  summary["version"] = fmt::format("{} ({})", version_string, git_revision);
+  summary["resumed_from_step"] = resume_time ? nlohmann::json(first) : nlohmann::json(nullptr);
+  write_file_atomically(dir / "summary.json", summary.dump(2) + "\n");
+
+  if (options.plot) {
+    const std::string message = plot_profiles(dir);
+    if (!message.empty() && !options.quiet) log << message << "\n";
+  }
+  return summary;
+}
+
+}  // namespace sph

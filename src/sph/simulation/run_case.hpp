@@ -1,0 +1,32 @@
+#pragma once
+// Runs one case into a run directory (SPEC 3): config.toml, timeseries.csv, profiles.csv,
+// particles/*.vtu with particles.pvd, checkpoint.bin, summary.json and profiles.png. Every
+// file is complete or absent at any moment; a killed run continues with `resume`.
+#include <filesystem>
+#include <iosfwd>
+#include <nlohmann/json.hpp>
+
+#include "sph/simulation/case_config.hpp"
+
+namespace sph {
+
+struct RunOptions {
+  std::filesystem::path directory = "run";
+  bool resume = false;          ///< continue from the directory's checkpoint
+  bool overwrite = false;       ///< replace a run already in the directory
+  bool allow_unstable = false;  ///< run even if dt is over a stability limit by more than the margin
+  bool progress = true;         ///< progress line on stderr
+  bool plot = true;             ///< draw profiles.png with python/plot_profiles.py
+  bool quiet = false;           ///< no header and summary on the log stream
+};
+
+/// Runs the case and returns the summary (also written to summary.json). Throws InputError
+/// for a refused case (stability preflight, occupied directory), InstabilityError when the
+/// run goes unstable (the last good state is written first), RuntimeError for I/O failures.
+nlohmann::json run_case(const CaseConfig& config, const RunOptions& options, std::ostream& log);
+
+/// Checks the stability preflight (docs/reliability.md); throws InputError when dt exceeds a
+/// limit by more than the documented margin and unstable runs are not allowed.
+void check_time_step(const CaseConfig& config, bool allow_unstable, double max_initial_acceleration);
+
+}  // namespace sph

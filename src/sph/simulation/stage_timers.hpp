@@ -1,0 +1,44 @@
+#pragma once
+// Wall-clock time spent in each stage of the step pipeline (STYLE 5).
+#include <array>
+#include <chrono>
+#include <cstddef>
+
+namespace sph {
+
+enum class Stage : std::size_t { walls, neighbors, density, pressure, forces, integrate, guard, count };
+
+inline constexpr std::array<const char*, static_cast<std::size_t>(Stage::count)> stage_names{
+    "walls", "neighbors", "density", "pressure", "forces", "integrate", "guard"};
+
+class StageTimers {
+ public:
+  class Scope {
+   public:
+    Scope(StageTimers& timers, Stage stage)
+        : timers_(timers), stage_(stage), start_(std::chrono::steady_clock::now()) {}
+    ~Scope() {
+      timers_.seconds_[static_cast<std::size_t>(stage_)] +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    }
+    Scope(const Scope&) = delete;
+    Scope& operator=(const Scope&) = delete;
+
+   private:
+    StageTimers& timers_;
+    Stage stage_;
+    std::chrono::steady_clock::time_point start_;
+  };
+
+  [[nodiscard]] double seconds(Stage stage) const { return seconds_[static_cast<std::size_t>(stage)]; }
+  [[nodiscard]] double total() const {
+    double sum = 0.0;
+    for (double s : seconds_) sum += s;
+    return sum;
+  }
+
+ private:
+  std::array<double, static_cast<std::size_t>(Stage::count)> seconds_{};
+};
+
+}  // namespace sph
