@@ -261,8 +261,7 @@ def main(argv=None):
     times = choose_times(list(profiles))
     plot(pyplot, profiles, times, out, title_from_summary(summary, config),
          summary_numbers(summary, config)["L"])
-    print(out)
-    return 0
+    return 0  # silent on success: sphlab runs this script inside `sphlab run --quiet`
 
 
 if __name__ == "__main__":

@@ -1,5 +1,3 @@
-#include "sph/io/case_loader.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,6 +11,7 @@
 
 #include "sph/core/error.hpp"
 #include "sph/io/case_keys.hpp"
+#include "sph/io/case_loader.hpp"
 
 namespace sph {
 namespace {
@@ -77,15 +76,37 @@ void expect_same(const CaseConfig& a, const CaseConfig& b) {
 // ---- the key table ----
 
 TEST(CaseKeys, TableHoldsExactlyTheDocumentedKeys) {
-  const std::vector<std::string> expected{
-      "domain.width", "domain.length", "domain.spacing", "domain.reference_spacing",
-      "domain.lattice", "fluid.density", "fluid.viscosity", "fluid.stiffness",
-      "fluid.body_force", "fluid.eos", "fluid.tait_gamma", "fluid.particle_mass",
-      "kernel.type", "kernel.cutoff", "walls.left_velocity", "walls.right_velocity",
-      "walls.ramp_time", "walls.beta_max", "walls.pressure", "time.dt", "time.end",
-      "time.integrator", "initial.perturbation", "initial.seed", "output.every",
-      "output.profiles_every", "output.snapshots_every", "output.checkpoint_every",
-      "neighbors.skin", "guard.max_density_deviation", "analysis.average_from"};
+  const std::vector<std::string> expected{"domain.width",
+                                          "domain.length",
+                                          "domain.spacing",
+                                          "domain.reference_spacing",
+                                          "domain.lattice",
+                                          "fluid.density",
+                                          "fluid.viscosity",
+                                          "fluid.stiffness",
+                                          "fluid.body_force",
+                                          "fluid.eos",
+                                          "fluid.tait_gamma",
+                                          "fluid.particle_mass",
+                                          "kernel.type",
+                                          "kernel.cutoff",
+                                          "walls.left_velocity",
+                                          "walls.right_velocity",
+                                          "walls.ramp_time",
+                                          "walls.beta_max",
+                                          "walls.pressure",
+                                          "time.dt",
+                                          "time.end",
+                                          "time.integrator",
+                                          "initial.perturbation",
+                                          "initial.seed",
+                                          "output.every",
+                                          "output.profiles_every",
+                                          "output.snapshots_every",
+                                          "output.checkpoint_every",
+                                          "neighbors.skin",
+                                          "guard.max_density_deviation",
+                                          "analysis.average_from"};
   EXPECT_EQ(case_key_names(), expected);
 }
 
@@ -93,8 +114,8 @@ TEST(CaseKeys, EnumWordsRoundTrip) {
   for (auto v : {KernelType::quintic, KernelType::cubic_spline, KernelType::wendland_c2})
     EXPECT_EQ(parse_kernel_type(to_string(v)), v);
   for (auto v : {EosType::linear, EosType::tait}) EXPECT_EQ(parse_eos_type(to_string(v)), v);
-  for (auto v : {IntegratorType::euler, IntegratorType::symplectic_euler,
-                 IntegratorType::velocity_verlet})
+  for (auto v :
+       {IntegratorType::euler, IntegratorType::symplectic_euler, IntegratorType::velocity_verlet})
     EXPECT_EQ(parse_integrator_type(to_string(v)), v);
   for (auto v : {WallPressure::summation, WallPressure::neumann})
     EXPECT_EQ(parse_wall_pressure(to_string(v)), v);
@@ -153,7 +174,8 @@ TEST(CaseLoader, TablesAndDottedKeysBothWork) {
 }
 
 TEST(CaseLoader, IntegersAreAcceptedForNumbers) {
-  const CaseConfig config = load_case_string("[time]\nend = 500\n[fluid]\nbody_force = [0, 1]\n", "x");
+  const CaseConfig config =
+      load_case_string("[time]\nend = 500\n[fluid]\nbody_force = [0, 1]\n", "x");
   EXPECT_EQ(config.time.end, 500.0);
   EXPECT_EQ(config.fluid.body_force, (std::array<double, 2>{0.0, 1.0}));
 }
@@ -209,7 +231,12 @@ TEST(CaseLoader, WrongTypeNamesWhatWasGiven) {
             "error: x.toml:1:9: 'initial.seed' must be an integer, got float 1.5");
   EXPECT_EQ(load_error("fluid.body_force = [1]\n"),
             "error: x.toml:1:7: 'fluid.body_force' must be an array of two numbers [x, y], got "
-            "array [ 1 ]");
+            "array [1]");
+  // Arrays are described without toml++'s formatter (undefined behaviour for floats < 1).
+  EXPECT_EQ(load_error("fluid.body_force = [0.5, -9223372036854775808, [0.25], {a = 1}]\n"),
+            "error: x.toml:1:7: 'fluid.body_force' must be an array of two numbers [x, y], got "
+            "array [0.5, -9223372036854775808, [0.25], {...}]");
+  EXPECT_NE(load_error("time.dt = 1979-05-27\n").find("got date 1979-05-27"), std::string::npos);
   EXPECT_NE(load_error("fluid.body_force = [\"a\", 1]\n").find("must be an array of two numbers"),
             std::string::npos);
   EXPECT_NE(load_error("kernel.type = 3\n").find("'kernel.type' must be a string, one of"),
@@ -237,8 +264,9 @@ TEST(CaseLoader, OutOfRangeValuesSayWhatIsAllowed) {
   EXPECT_NE(load_error("fluid.body_force = [0, inf]\n").find("two finite numbers"),
             std::string::npos);
   // Boundaries that are allowed.
-  EXPECT_EQ(load_case_string("neighbors.skin = 1\ninitial.perturbation = 0.49\n", "x").neighbors.skin,
-            1.0);
+  EXPECT_EQ(
+      load_case_string("neighbors.skin = 1\ninitial.perturbation = 0.49\n", "x").neighbors.skin,
+      1.0);
   EXPECT_EQ(load_case_string("output.profiles_every = 0\n", "x").output.profiles_every, 0.0);
   EXPECT_EQ(load_case_string("initial.seed = 9223372036854775807\n", "x").initial.seed,
             9223372036854775807u);
@@ -267,9 +295,10 @@ TEST(CaseLoader, CrossKeyChecksNameBothKeys) {
             "'domain.spacing' = 0.3 (default) (within 1e-9 relative) so that the lattice is "
             "periodic in y; the ratio is 20.333333333333332");
   // Only the spacing is in the file: the message points at it.
-  EXPECT_EQ(load_error("\ndomain.spacing = 0.35\n").rfind("error: x.toml:2:8: 'domain.length' = 6.0 "
-                                                          "(default) must be a whole multiple",
-                                                          0),
+  EXPECT_EQ(load_error("\ndomain.spacing = 0.35\n")
+                .rfind("error: x.toml:2:8: 'domain.length' = 6.0 "
+                       "(default) must be a whole multiple",
+                       0),
             0u);
   EXPECT_EQ(load_error("domain.width = 1.0\n"),
             "error: x.toml:1:8: 'domain.width' = 1.0 (line 1) must be at least 4 times "
@@ -281,13 +310,15 @@ TEST(CaseLoader, CrossKeyChecksNameBothKeys) {
 
 TEST(CaseLoader, SphlabTableIsIgnored) {
   expect_same(load_case_string("[sphlab]\nversion = \"9.9\"\n", "x"), CaseConfig{});
-  EXPECT_EQ(load_error("sphlab = 1\n"), "error: x.toml:1:1: 'sphlab' must be a table, got integer 1");
+  EXPECT_EQ(load_error("sphlab = 1\n"),
+            "error: x.toml:1:1: 'sphlab' must be a table, got integer 1");
   EXPECT_NE(load_error("\"fluid.density\" = 1\n").find("quoted key"), std::string::npos);
 }
 
 TEST(CaseLoader, LoadsAFileAndReportsAMissingOne) {
   const auto path = std::filesystem::temp_directory_path() /
-                    ("sphlab_test_case_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + ".toml");
+                    ("sphlab_test_case_" +
+                     std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + ".toml");
   {
     std::ofstream file(path);
     file << "[fluid]\nstiffness = 6.5\nviscosty = 1\n";
@@ -312,9 +343,9 @@ TEST(CaseOverride, ReadsTomlValuesAndBareWords) {
   apply_override(config, "fluid.body_force=[0,1e-3]");
   apply_override(config, "time.dt=0.01");
   apply_override(config, "walls.beta_max=1.5");
-  apply_override(config, "kernel.type=cubic_spline");   // bare word
-  apply_override(config, "fluid.eos=\"tait\"");          // quoted word
-  apply_override(config, " initial.seed = 42 ");         // spaces around
+  apply_override(config, "kernel.type=cubic_spline");  // bare word
+  apply_override(config, "fluid.eos=\"tait\"");        // quoted word
+  apply_override(config, " initial.seed = 42 ");       // spaces around
   EXPECT_EQ(config.fluid.body_force, (std::array<double, 2>{0.0, 1e-3}));
   EXPECT_EQ(config.time.dt, 0.01);
   EXPECT_EQ(config.walls.beta_max, 1.5);
@@ -331,14 +362,17 @@ TEST(CaseOverride, ErrorsNameTheOverride) {
             "'fluid.viscosity'?");
   EXPECT_EQ(override_error("time.dt=abc"),
             "error: --set time.dt=abc: 'time.dt' must be a number, got string \"abc\"");
-  EXPECT_EQ(override_error("time.dt=-1"), "error: --set time.dt=-1: 'time.dt' must be > 0, got -1.0");
+  EXPECT_EQ(override_error("time.dt=-1"),
+            "error: --set time.dt=-1: 'time.dt' must be > 0, got -1.0");
   EXPECT_NE(override_error("kernel.type=cubic_splne").find("did you mean \"cubic_spline\"?"),
             std::string::npos);
-  EXPECT_EQ(override_error("time.dt"), "error: --set time.dt: expected key=value, e.g. --set time.dt=0.01");
+  EXPECT_EQ(override_error("time.dt"),
+            "error: --set time.dt: expected key=value, e.g. --set time.dt=0.01");
   EXPECT_EQ(override_error("time.dt="), "error: --set time.dt=: no value given for 'time.dt'");
   EXPECT_NE(override_error("fluid.body_force=[0,").find("cannot read '[0,' as a TOML value"),
             std::string::npos);
-  EXPECT_NE(override_error("time.dt=1\nx = 2").find("is not a single TOML value"), std::string::npos);
+  EXPECT_NE(override_error("time.dt=1\nx = 2").find("is not a single TOML value"),
+            std::string::npos);
   EXPECT_NE(override_error("sphlab.version=1").find("unknown key"), std::string::npos);
 }
 

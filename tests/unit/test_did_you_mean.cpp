@@ -1,9 +1,9 @@
-#include "sph/io/did_you_mean.hpp"
-
 #include <gtest/gtest.h>
 
 #include <string>
 #include <vector>
+
+#include "sph/io/did_you_mean.hpp"
 
 namespace sph {
 namespace {
@@ -44,7 +44,7 @@ TEST(DidYouMean, ThresholdIsMaxOfTwoAndAThirdOfTheLength) {
 
 TEST(DidYouMean, FloorCanBeLowered) {
   const std::vector<std::string> leaves{"dt", "end"};
-  EXPECT_EQ(did_you_mean("a", leaves), "dt");            // within the default floor of 2
+  EXPECT_EQ(did_you_mean("a", leaves), "dt");             // within the default floor of 2
   EXPECT_EQ(did_you_mean("a", leaves, 0), std::nullopt);  // floor 0: 1/3 = 0 edits allowed
   EXPECT_EQ(did_you_mean("dt", leaves, 0), "dt");
   EXPECT_EQ(did_you_mean("viscosty", std::vector<std::string>{"viscosity"}, 0), "viscosity");

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <functional>
 #include <limits>
 
 #include <fmt/format.h>
@@ -156,7 +157,9 @@ std::vector<LayerOrder> classify_layers(std::span<const double> psi4,
         "be of equal length, at most the number of positions",
         psi4.size(), psi6.size(), x.size()));
   }
-  if (edges.size() < 2 || !std::is_sorted(edges.begin(), edges.end(), std::less_equal<>())) {
+  const bool finite = std::all_of(edges.begin(), edges.end(), [](double e) { return std::isfinite(e); });
+  if (edges.size() < 2 || !finite ||
+      !std::is_sorted(edges.begin(), edges.end(), std::less_equal<>())) {
     throw InputError(fmt::format(
         "classify_layers: bin edges [{}]; at least 2 strictly increasing values are needed",
         fmt::join(edges, ", ")));

@@ -1,14 +1,13 @@
 #include "sph/io/case_keys.hpp"
 
 #include <fmt/format.h>
+#include <toml++/toml.h>
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <type_traits>
 #include <utility>
-
-#include <toml++/toml.h>
 
 #include "sph/io/did_you_mean.hpp"
 
@@ -89,39 +88,61 @@ constexpr Bounds beta_cap{.min = 1.0, .infinity_allowed = true};
 // SPH_KEY(fluid.density) expands to the key's name "fluid.density" and an accessor returning
 // a reference to config.fluid.density, so a key's name and its CaseConfig member cannot drift
 // apart. The accessor is generic: it yields a const reference for a const CaseConfig.
+// clang-format off
 #define SPH_KEY(path) #path, [](auto& config) -> auto& { return config.path; }
+// clang-format on
 
 template <class Ref>
 CaseKey number_key(const char* name, Ref ref, std::string unit, Bounds bounds,
                    std::string description) {
-  return CaseKey{name, KeyType::number, std::move(unit), std::move(description), bounds, {},
-                 [ref](const CaseConfig& c) { return KeyValue{ref(c)}; },
-                 [ref](CaseConfig& c, const KeyValue& v) { ref(c) = std::get<double>(v); }};
+  return {.name = name,
+          .type = KeyType::number,
+          .unit = std::move(unit),
+          .description = std::move(description),
+          .bounds = bounds,
+          .choices = {},
+          .get = [ref](const CaseConfig& c) { return KeyValue{ref(c)}; },
+          .set = [ref](CaseConfig& c, const KeyValue& v) { ref(c) = std::get<double>(v); }};
 }
 
 template <class Ref>
 CaseKey integer_key(const char* name, Ref ref, std::string description) {
-  return CaseKey{name, KeyType::integer, "", std::move(description), {}, {},
-                 [ref](const CaseConfig& c) { return KeyValue{ref(c)}; },
-                 [ref](CaseConfig& c, const KeyValue& v) { ref(c) = std::get<std::uint64_t>(v); }};
+  return {.name = name,
+          .type = KeyType::integer,
+          .unit = "",
+          .description = std::move(description),
+          .bounds = {},
+          .choices = {},
+          .get = [ref](const CaseConfig& c) { return KeyValue{ref(c)}; },
+          .set = [ref](CaseConfig& c, const KeyValue& v) { ref(c) = std::get<std::uint64_t>(v); }};
 }
 
 template <class Ref>
 CaseKey vector2_key(const char* name, Ref ref, std::string unit, std::string description) {
   using Vector = std::array<double, 2>;
-  return CaseKey{name, KeyType::vector2, std::move(unit), std::move(description), finite, {},
-                 [ref](const CaseConfig& c) { return KeyValue{ref(c)}; },
-                 [ref](CaseConfig& c, const KeyValue& v) { ref(c) = std::get<Vector>(v); }};
+  return {.name = name,
+          .type = KeyType::vector2,
+          .unit = std::move(unit),
+          .description = std::move(description),
+          .bounds = finite,
+          .choices = {},
+          .get = [ref](const CaseConfig& c) { return KeyValue{ref(c)}; },
+          .set = [ref](CaseConfig& c, const KeyValue& v) { ref(c) = std::get<Vector>(v); }};
 }
 
 template <class Ref>
 CaseKey word_key(const char* name, Ref ref, std::string description) {
   using E = std::remove_cvref_t<decltype(ref(std::declval<CaseConfig&>()))>;
-  return CaseKey{name, KeyType::word, "", std::move(description), {}, words_of<E>(),
-                 [ref](const CaseConfig& c) { return KeyValue{std::string(word_of(ref(c)))}; },
-                 [ref](CaseConfig& c, const KeyValue& v) {
-                   ref(c) = value_of<E>(std::get<std::string>(v)).value();
-                 }};
+  return {
+      .name = name,
+      .type = KeyType::word,
+      .unit = "",
+      .description = std::move(description),
+      .bounds = {},
+      .choices = words_of<E>(),
+      .get = [ref](const CaseConfig& c) { return KeyValue{std::string(word_of(ref(c)))}; },
+      .set = [ref](CaseConfig& c,
+                   const KeyValue& v) { ref(c) = value_of<E>(std::get<std::string>(v)).value(); }};
 }
 
 // Units are the paper's reduced units (section 2): length r_c = 1e-4 m, mass m = 7.826e-11 kg,
@@ -172,7 +193,8 @@ std::vector<CaseKey> make_case_keys() {
       number_key(SPH_KEY(initial.perturbation), "spacing", below_half,
                  "amplitude of the random initial displacement of fluid particles"),
       integer_key(SPH_KEY(initial.seed), "seed of the initial perturbation"),
-      number_key(SPH_KEY(output.every), "time", positive, "interval between rows of timeseries.csv"),
+      number_key(SPH_KEY(output.every), "time", positive,
+                 "interval between rows of timeseries.csv"),
       number_key(SPH_KEY(output.profiles_every), "time", non_negative,
                  "interval between velocity profiles in profiles.csv"),
       number_key(SPH_KEY(output.snapshots_every), "time", non_negative,
@@ -203,8 +225,8 @@ std::string bounds_phrase(const Bounds& b) {
   const bool has_max = std::isfinite(b.max);
   std::string phrase;
   if (has_min && has_max) {
-    phrase = fmt::format("in {}{}, {}{}", b.min_open ? '(' : '[', b.min, b.max,
-                         b.max_open ? ')' : ']');
+    phrase =
+        fmt::format("in {}{}, {}{}", b.min_open ? '(' : '[', b.min, b.max, b.max_open ? ')' : ']');
   } else if (has_min) {
     phrase = fmt::format("{} {}", b.min_open ? ">" : ">=", b.min);
   } else if (has_max) {
@@ -232,7 +254,8 @@ std::string_view type_name(KeyType type) {
   return "?";
 }
 
-constexpr auto max_toml_integer = static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max());
+constexpr auto max_toml_integer =
+    static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max());
 
 }  // namespace
 
@@ -254,13 +277,9 @@ std::optional<LatticePlacement> parse_lattice_placement(std::string_view w) {
   return value_of<LatticePlacement>(w);
 }
 
-std::string_view CaseKey::table() const {
-  return std::string_view(name).substr(0, name.find('.'));
-}
+std::string_view CaseKey::table() const { return std::string_view(name).substr(0, name.find('.')); }
 
-std::string_view CaseKey::leaf() const {
-  return std::string_view(name).substr(name.find('.') + 1);
-}
+std::string_view CaseKey::leaf() const { return std::string_view(name).substr(name.find('.') + 1); }
 
 const std::vector<CaseKey>& case_keys() {
   static const std::vector<CaseKey> keys = make_case_keys();

@@ -56,11 +56,11 @@ struct Bounds {
 };
 
 struct CaseKey {
-  std::string name;         ///< dotted key, "<table>.<key>"; equals the CaseConfig member path
+  std::string name;  ///< dotted key, "<table>.<key>"; equals the CaseConfig member path
   KeyType type;
-  std::string unit;         ///< in the paper's reduced units; empty if dimensionless
-  std::string description;  ///< one line
-  Bounds bounds;            ///< number and vector2 keys
+  std::string unit;                  ///< in the paper's reduced units; empty if dimensionless
+  std::string description;           ///< one line
+  Bounds bounds;                     ///< number and vector2 keys
   std::vector<std::string> choices;  ///< word keys, in the enum's order
   std::function<KeyValue(const CaseConfig&)> get;
   /// Stores a value already accepted by check_value (and of this key's type).

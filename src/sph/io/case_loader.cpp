@@ -1,6 +1,7 @@
 #include "sph/io/case_loader.hpp"
 
 #include <fmt/format.h>
+#include <toml++/toml.h>
 
 #include <algorithm>
 #include <array>
@@ -11,8 +12,6 @@
 #include <optional>
 #include <sstream>
 #include <vector>
-
-#include <toml++/toml.h>
 
 #include "sph/core/error.hpp"
 #include "sph/io/case_keys.hpp"
@@ -55,20 +54,44 @@ std::string_view toml_type_name(const toml::node& node) {
   return "nothing";
 }
 
-/// "string \"0.02\"", "float 1.5", "array [ 1, 2 ]", "table": the type and, for values, the
-/// value as TOML (shortened, since it is quoted back in a one-line message).
+constexpr std::size_t max_value_chars = 60;  // a value quoted back in a one-line message
+
+/// A value as TOML-like text, built here rather than by toml::toml_formatter: toml++ 3.3's
+/// formatter estimates the width of arrays with log10 casts that are undefined behaviour for
+/// floats below 1 and for INT64_MIN (found by fuzzing), and it would print 17 digits.
+void append_value(std::string& out, const toml::node& node) {
+  if (out.size() > max_value_chars) return;
+  if (node.is_table()) {
+    out += "{...}";
+  } else if (const auto* array = node.as_array()) {
+    out += '[';
+    for (std::size_t i = 0; i < array->size() && out.size() <= max_value_chars; ++i) {
+      if (i > 0) out += ", ";
+      append_value(out, *array->get(i));
+    }
+    out += ']';
+  } else if (const auto* f = node.as_floating_point()) {
+    out += toml_number_text(f->get());
+  } else if (const auto* i = node.as_integer()) {
+    out += fmt::format("{}", i->get());
+  } else if (const auto* s = node.as_string()) {
+    out += toml_value_text(KeyValue{s->get()});
+  } else if (const auto* b = node.as_boolean()) {
+    out += b->get() ? "true" : "false";
+  } else {  // dates and times: a scalar, printed without the width estimate
+    std::ostringstream text;
+    text << toml::toml_formatter{node, toml::format_flags::none};
+    out += text.str();
+  }
+}
+
+/// "string \"0.02\"", "float 1.5", "array [1, 2]", "table": the type and, for values, the
+/// value (shortened).
 std::string describe(const toml::node& node) {
   if (node.is_table()) return "table";
   std::string value;
-  if (const auto* f = node.as_floating_point()) {
-    value = toml_number_text(f->get());  // shortest form: "0.1", not toml++'s 17 digits
-  } else {
-    std::ostringstream text;
-    text << toml::toml_formatter{node, toml::format_flags::none};
-    value = text.str();
-  }
-  constexpr std::size_t max_chars = 60;
-  if (value.size() > max_chars) value = value.substr(0, max_chars) + "...";
+  append_value(value, node);
+  if (value.size() > max_value_chars) value = value.substr(0, max_value_chars) + "...";
   std::replace(value.begin(), value.end(), '\n', ' ');
   return fmt::format("{} {}", toml_type_name(node), value);
 }
@@ -144,7 +167,8 @@ void apply_value(CaseConfig& config, const CaseKey& key, const toml::node& node,
   std::string error;
   const std::optional<KeyValue> value = convert(key, node, error);
   if (!value) fail(source, at, error);
-  if (auto problem = check_value(key, *value)) fail(source, at, fmt::format("'{}' {}", key.name, *problem));
+  if (auto problem = check_value(key, *value))
+    fail(source, at, fmt::format("'{}' {}", key.name, *problem));
   key.set(config, *value);
 }
 
@@ -175,8 +199,8 @@ std::vector<Entry> entries_in_file_order(const toml::table& root) {
         std::find(case_tables().begin(), case_tables().end(), name) != case_tables().end();
     if (const auto* table = node.as_table(); table && known_table) {
       for (const auto& [inner_key, inner] : *table)
-        entries.push_back({position(inner_key, inner), name + "." + std::string(inner_key.str()),
-                           &inner, false});
+        entries.push_back(
+            {position(inner_key, inner), name + "." + std::string(inner_key.str()), &inner, false});
     } else if (!(node.is_table() && name == metadata_table)) {
       entries.push_back({position(key, node), name, &node, true});
     }
@@ -194,20 +218,24 @@ void apply_entry(CaseConfig& config, const Entry& entry, const std::string& sour
   const bool is_table_name =
       std::find(case_tables().begin(), case_tables().end(), path) != case_tables().end();
   if (is_table_name || path == metadata_table)
-    fail(source, entry.at, fmt::format("'{}' must be a table, got {}", path, describe(*entry.node)));
+    fail(source, entry.at,
+         fmt::format("'{}' must be a table, got {}", path, describe(*entry.node)));
   if (entry.top_level && find_case_key(path) != nullptr)
     fail(source, entry.at,
-         fmt::format("the quoted key \"{}\" is a top-level key; write {} without quotes", path, path));
+         fmt::format("the quoted key \"{}\" is a top-level key; write {} without quotes", path,
+                     path));
   const bool is_table = entry.node->is_table();
   fail(source, entry.at,
-       fmt::format("unknown {} '{}'{}", is_table ? "table" : "key", path, suggestion(path, is_table)));
+       fmt::format("unknown {} '{}'{}", is_table ? "table" : "key", path,
+                   suggestion(path, is_table)));
 }
 
 // ---- checks that involve several keys ----
 
 /// "'domain.length' = 6.1 (line 3)": a key, its value, and where it came from when known.
 std::string key_text(std::string_view name, const CaseConfig& config, const Origins* origins) {
-  std::string text = fmt::format("'{}' = {}", name, toml_value_text(find_case_key(name)->get(config)));
+  std::string text =
+      fmt::format("'{}' = {}", name, toml_value_text(find_case_key(name)->get(config)));
   if (origins != nullptr) {
     const auto it = origins->find(name);
     text += it != origins->end() ? fmt::format(" (line {})", it->second.line) : " (default)";
@@ -312,12 +340,12 @@ CaseConfig load_case_file(const std::string& path) {
 void apply_override(CaseConfig& config, std::string_view assignment) {
   const std::string source = fmt::format("--set {}", assignment);
   const auto equals = assignment.find('=');
-  if (equals == std::string_view::npos)
-    fail(source, "expected key=value, e.g. --set time.dt=0.01");
+  if (equals == std::string_view::npos) fail(source, "expected key=value, e.g. --set time.dt=0.01");
   const std::string name(trim(assignment.substr(0, equals)));
   const std::string_view value_text = trim(assignment.substr(equals + 1));
   const CaseKey* key = find_case_key(name);
-  if (key == nullptr) fail(source, fmt::format("unknown key '{}'{}", name, suggestion(name, false)));
+  if (key == nullptr)
+    fail(source, fmt::format("unknown key '{}'{}", name, suggestion(name, false)));
   if (value_text.empty()) fail(source, fmt::format("no value given for '{}'", name));
 
   toml::table parsed;
@@ -325,7 +353,8 @@ void apply_override(CaseConfig& config, std::string_view assignment) {
     parsed = toml::parse("value = " + std::string(value_text));
   } catch (const toml::parse_error& e) {
     if (!is_bare_word(value_text))
-      fail(source, fmt::format("cannot read '{}' as a TOML value: {}", value_text, e.description()));
+      fail(source,
+           fmt::format("cannot read '{}' as a TOML value: {}", value_text, e.description()));
     parsed.insert_or_assign("value", std::string(value_text));
   }
   if (parsed.size() != 1 || !parsed.contains("value"))

@@ -22,10 +22,11 @@ CaseConfig load_case_file(const std::string& path);
 CaseConfig load_case_string(std::string_view toml_text, const std::string& source_name);
 
 /// Applies one `--set key=value` override. The value is read as a TOML value
-/// (`time.dt=0.01`, `fluid.body_force=[0,1e-3]`, `walls.beta_max=inf`, `kernel.type="cubic_spline"`);
-/// a bare word that is not TOML is taken as a string (`kernel.type=cubic_spline`). Same
-/// per-key validation as a file; messages start "error: --set <assignment>: ". Cross-key checks
-/// are left to validate_case, to be called once after all overrides.
+/// (`time.dt=0.01`, `fluid.body_force=[0,1e-3]`, `walls.beta_max=inf`,
+/// `kernel.type="cubic_spline"`); a bare word that is not TOML is taken as a string
+/// (`kernel.type=cubic_spline`). Same per-key validation as a file; messages start "error: --set
+/// <assignment>: ". Cross-key checks are left to validate_case, to be called once after all
+/// overrides.
 void apply_override(CaseConfig& config, std::string_view assignment);
 
 /// Checks every key's range and the checks that involve several keys (domain.width at least
