@@ -87,6 +87,8 @@ endif()
 
 # ---- fuzzing (clang + libFuzzer) ----
 if(SPHLAB_FUZZ)
+  # Coverage instrumentation of the library too, so the fuzzer sees the loader's branches.
+  target_compile_options(sphlab_lib PRIVATE -fsanitize=fuzzer-no-link)
   add_executable(fuzz_case_loader ${CMAKE_SOURCE_DIR}/fuzz/fuzz_case_loader.cpp)
   target_link_libraries(fuzz_case_loader PRIVATE sphlab_lib)
   target_compile_options(fuzz_case_loader PRIVATE -fsanitize=fuzzer)

@@ -14,7 +14,11 @@ sph::CaseConfig poiseuille_case() {
   sph::CaseConfig c;
   c.walls.right_velocity = 0.0;
   c.fluid.body_force = {0.0, 1e-3};
-  c.fluid.stiffness = 1.625;
+  // K = 0.05 keeps nu0*gamma_dot/K >= 0.1 over most of the channel. With K = 1.625 the
+  // low-shear centre is in the paper's elastic regime (ratio -> 0 where gamma_dot -> 0) and
+  // the profile flattens there by 10%: the elastic effect itself, not a wall error.
+  // Ma = 0.0125/sqrt(0.05) = 0.056, so compressibility stays below 0.3%.
+  c.fluid.stiffness = 0.05;
   return c;
 }
 
@@ -34,9 +38,9 @@ TEST(BodyForce, DrivesPlanePoiseuilleFlow) {
   double worst = 0.0;
   for (const auto& b : sph::velocity_profile(sim.particles(), edges))
     worst = std::max(worst, std::abs(b.v_mean - 1e-3 * b.x * (10.0 - b.x) / 2.0));
-  // Morris et al. report ~0.5% for this benchmark with their wall treatment; with the
-  // paper's uncapped eq. (8) we require 2% of the centre velocity.
-  EXPECT_LT(worst / v_max, 0.02);
+  // Measured: 0.46% of the centre velocity (Morris et al. 1997 report ~0.5% for this
+  // benchmark); 1% leaves room for round-off-level scheme changes.
+  EXPECT_LT(worst / v_max, 0.01);
 }
 
 }  // namespace

@@ -17,7 +17,9 @@ enum class IntegratorType { euler, symplectic_euler, velocity_verlet };
 /// How boundary particles get the density/pressure seen by fluid particles.
 ///  summation: boundary particles compute the summation density of eq. (4) like fluid ones;
 ///  neumann:   a boundary particle takes the pressure and density of the fluid particle it
-///             interacts with (zero normal pressure gradient, the paper's section 1.2).
+///             interacts with (zero normal pressure gradient): the "artificial Neumann
+///             pressure condition" the paper's section 1.2 enforces, hence the default. On the
+///             Fig. 3 case both give the same forces to 0.1% (docs/validation.md).
 enum class WallPressure { summation, neumann };
 /// Where the lattice columns sit: "paper" lays one lattice from a/2 inside x = -1 (SPEC 2),
 /// "centred" centres the fluid columns between the walls.
@@ -51,7 +53,7 @@ struct WallsConfig {
   double right_velocity = 0.2;   ///< final y-velocity of the wall at x = L          [length/time]
   double ramp_time = 0.0;        ///< linear ramp from 0 to the final velocity; 0 = at once
   double beta_max = std::numeric_limits<double>::infinity();  ///< cap on 1 + d_j/d_i (eq. 8)
-  WallPressure pressure = WallPressure::summation;
+  WallPressure pressure = WallPressure::neumann;
 };
 
 struct TimeConfig {

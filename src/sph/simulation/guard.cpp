@@ -1,5 +1,6 @@
 // The runtime guard: a run that goes unstable stops with a diagnosis (docs/reliability.md)
 // instead of writing NaNs.
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -11,18 +12,26 @@ namespace sph {
 
 namespace {
 
-/// Names the stability limit the chosen dt most exceeds (ratio dt / dt_max), if any.
+/// Names the stability limits dt exceeds: first those fixed by the parameters (CFL,
+/// viscous), largest excess first, then the force limit at the current accelerations, which
+/// a blow-up itself inflates and so is only the cause when the others hold.
 std::string likely_cause(const Simulation& sim, double max_acceleration) {
   const CaseConfig& c = sim.config();
-  const auto limits = stability_limits(sim.h(), std::sqrt(c.fluid.stiffness), c.fluid.viscosity, max_acceleration);
-  const StabilityLimit* worst = nullptr;
-  for (const auto& l : limits)
-    if (!worst || c.time.dt / l.dt_max > c.time.dt / worst->dt_max) worst = &l;
-  if (!worst || c.time.dt <= worst->dt_max)
-    return fmt::format("time.dt = {} is within all stability limits (most restrictive: {} dt <= {:.4g})", c.time.dt,
-                       worst ? worst->name : "none", worst ? worst->dt_max : 0.0);
-  return fmt::format("time.dt = {} exceeds the {} limit {} = {:.4g} by a factor {:.3g}", c.time.dt, worst->name,
-                     worst->formula, worst->dt_max, c.time.dt / worst->dt_max);
+  auto limits = stability_limits(sim.h(), std::sqrt(c.fluid.stiffness), c.fluid.viscosity, max_acceleration);
+  std::stable_sort(limits.begin(), limits.end() - 1,
+                   [](const StabilityLimit& a, const StabilityLimit& b) { return a.dt_max < b.dt_max; });
+  std::string cause;
+  for (const auto& l : limits) {
+    if (c.time.dt <= l.dt_max) continue;
+    cause += fmt::format("{}time.dt = {} exceeds the {} limit {} = {:.4g} by a factor {:.3g}", cause.empty() ? "" : "; ",
+                         c.time.dt, l.name, l.formula, l.dt_max, c.time.dt / l.dt_max);
+    if (l.name == "force") cause += fmt::format(" (at |a|max = {:.4g} now)", max_acceleration);
+  }
+  if (cause.empty())
+    cause = fmt::format("time.dt = {} is within the CFL, viscous and force limits; look at the wall treatment "
+                        "(walls.beta_max) and the density guard",
+                        c.time.dt);
+  return cause;
 }
 
 }  // namespace
