@@ -91,11 +91,19 @@ SteadyState detect_steady_state(std::span<const double> series,
             fmt::format("series of {} values too short for MSER", series.size())};
   }
   const std::size_t d = mser_truncation(z);
-  if (z.size() >= 4 && d == z.size() / 2) {
-    return {d * batch, false, method, 0.0,
-            "MSER minimum at half the series: the transient lasts longer than half of it"};
-  }
   const std::size_t start = d * batch;
+  if (z.size() >= 4 && d == z.size() / 2) {
+    // The minimum sits at the search limit: either the transient really lasts longer than
+    // half the series, or slow correlated fluctuations of a steady tail pull MSER there (the
+    // Fig. 3 wall stress does this). The drift test on the second half tells them apart.
+    const DriftTest drift = drift_test(series.subspan(start), options);
+    if (!drift.passed) {
+      return {start, false, method, drift.sigmas,
+              "MSER minimum at half the series and the second half drifts: the transient lasts longer than half "
+              "of it (" + drift.reason + ")"};
+    }
+    return from_drift(start, method + " (minimum at the search limit; second half passes the drift test)", drift);
+  }
   return from_drift(start, method, drift_test(series.subspan(start), options));
 }
 

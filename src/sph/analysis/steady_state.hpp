@@ -26,8 +26,10 @@ struct SteadyStateOptions {
 /// Truncation point by the marginal standard error rule (White 1997, Simulation 69:323;
 /// MSER-5 batching, White, Cobb & Spratt 2000): over batch means z_1..z_m, choose the d
 /// that minimises MSER(d) = sum_{j>d} (z_j - zbar_d)^2 / (m - d)^2, searching only
-/// d <= m/2. If the minimum sits at d = m/2 the data would truncate more than half, and the
-/// series is not steady. Otherwise steady is the drift_test() of the window [start, size).
+/// d <= m/2. Steady is the drift_test() of the window [start, size). If the minimum sits at
+/// d = m/2 the window is the second half: a drifting second half means the transient lasts
+/// longer than half the series (not steady); a second half that passes the drift test is a
+/// steady tail whose slow fluctuations pulled MSER to its search limit (method says so).
 [[nodiscard]] SteadyState detect_steady_state(std::span<const double> series,
                                               const SteadyStateOptions& options = {});
 

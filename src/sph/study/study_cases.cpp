@@ -1,0 +1,103 @@
+#include "sph/study/study_cases.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <functional>
+#include <set>
+
+#include "sph/core/error.hpp"
+#include "sph/io/case_keys.hpp"
+#include "sph/io/case_loader.hpp"
+
+namespace sph {
+
+std::vector<std::string> parameter_keys(const StudySpec& spec) {
+  std::vector<std::string> keys;
+  for (const StudyAxis& axis : spec.grid) keys.push_back(axis.key);
+  for (const auto& c : spec.cases)
+    for (const StudyAssignment& a : c)
+      if (std::find(keys.begin(), keys.end(), a.key) == keys.end()) keys.push_back(a.key);
+  return keys;
+}
+
+std::vector<StudyCase> expand_study(const StudySpec& spec) {
+  std::vector<StudyCase> cases;
+  if (!spec.grid.empty()) {
+    std::vector<std::size_t> digit(spec.grid.size(), 0);  // odometer, last axis fastest
+    while (true) {
+      StudyCase c;
+      for (std::size_t k = 0; k < spec.grid.size(); ++k)
+        c.parameters.push_back({spec.grid[k].key, spec.grid[k].values[digit[k]], spec.grid[k].line, spec.grid[k].column});
+      cases.push_back(std::move(c));
+      std::size_t k = spec.grid.size();
+      while (k > 0 && ++digit[k - 1] == spec.grid[k - 1].values.size()) digit[--k] = 0;
+      if (k == 0) break;
+    }
+  }
+  for (const auto& explicit_case : spec.cases) cases.push_back({0, explicit_case, {}});
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    cases[i].index = i;
+    cases[i].directory = run_directory_name(cases[i].parameters);
+    if (!seen.insert(cases[i].directory).second) {
+      const int line = cases[i].parameters.empty() ? 0 : cases[i].parameters.front().line;
+      throw InputError(fmt::format("error: {}{}: case {} repeats another case ({}); every case needs its own parameters",
+                                   spec.source, line > 0 ? fmt::format(":{}", line) : "", i + 1, cases[i].directory));
+    }
+  }
+  return cases;
+}
+
+std::string run_directory_name(const std::vector<StudyAssignment>& parameters) {
+  if (parameters.empty()) return "case";
+  std::string name;
+  for (const StudyAssignment& p : parameters) {
+    if (!name.empty()) name += "__";
+    std::string value = p.value;
+    std::erase(value, '"');
+    std::erase(value, '[');
+    std::erase(value, ']');
+    std::string compact;
+    for (std::size_t k = 0; k < value.size(); ++k) {
+      if (value[k] == ',' ) compact += '_';
+      else if (value[k] != ' ') compact += value[k];
+    }
+    name += p.key + "=" + compact;
+  }
+  for (char& ch : name) {
+    const bool ok = std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '_' || ch == '+' || ch == '=' ||
+                    ch == '-';
+    if (!ok) ch = '_';
+  }
+  if (name.size() > 200) name = fmt::format("{}-{:016x}", name.substr(0, 183), std::hash<std::string>{}(name));
+  return name;
+}
+
+CaseConfig resolve_case(const StudySpec& spec, const StudyCase& study_case) {
+  CaseConfig config = spec.base ? load_case_file(spec.base->string()) : CaseConfig{};
+  for (const StudyAssignment& a : spec.set) apply_override(config, a.assignment());
+  for (const StudyAssignment& a : study_case.parameters) apply_override(config, a.assignment());
+  validate_case(config, fmt::format("{} case {} ({})", spec.source, study_case.index + 1, study_case.directory));
+  return config;
+}
+
+std::string key_value_cell(const CaseConfig& config, const std::string& key) {
+  const CaseKey* k = find_case_key(key);
+  if (k == nullptr) return "";
+  const KeyValue v = k->get(config);
+  if (const auto* d = std::get_if<double>(&v)) return toml_number_text(*d);
+  if (const auto* i = std::get_if<std::uint64_t>(&v)) return std::to_string(*i);
+  if (const auto* a = std::get_if<std::array<double, 2>>(&v))
+    return toml_number_text((*a)[0]) + ";" + toml_number_text((*a)[1]);
+  return std::get<std::string>(v);
+}
+
+std::vector<std::string> differing_keys(const CaseConfig& a, const CaseConfig& b) {
+  std::vector<std::string> keys;
+  for (const CaseKey& key : case_keys())
+    if (toml_value_text(key.get(a)) != toml_value_text(key.get(b))) keys.push_back(key.name);
+  return keys;
+}
+
+}  // namespace sph

@@ -1,0 +1,258 @@
+#include "sph/study/study_runner.hpp"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <sstream>
+#include <thread>
+
+#include "sph/core/error.hpp"
+#include "sph/core/version.hpp"
+#include "sph/io/atomic_file.hpp"
+#include "sph/io/case_keys.hpp"
+#include "sph/io/case_loader.hpp"
+#include "sph/particles/couette_lattice.hpp"
+#include "sph/study/case_status.hpp"
+#include "sph/study/study_results.hpp"
+
+extern char** environ;
+
+namespace sph {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// A case to run with what is known about it before it starts.
+struct Pending {
+  const StudyCase* study_case;
+  CaseConfig config;
+  CaseStatus status;
+  double cost;  ///< particle-steps, for the time-left estimate
+};
+
+struct Running {
+  Pending job;
+  pid_t pid;
+  Clock::time_point start;
+};
+
+std::string tail_of(const fs::path& file, std::size_t lines) {
+  std::ifstream in(file);
+  std::deque<std::string> last;
+  for (std::string line; std::getline(in, line);) {
+    last.push_back(line);
+    if (last.size() > lines) last.pop_front();
+  }
+  std::string text;
+  for (const auto& l : last) text += l + "\n";
+  return text;
+}
+
+std::string exit_text(int status) {
+  if (WIFEXITED(status)) {
+    const int code = WEXITSTATUS(status);
+    const char* kind = code == exit_input_error ? " (input error)" : code == exit_instability ? " (unstable)" : "";
+    return fmt::format("exit status {}{}", code, kind);
+  }
+  if (WIFSIGNALED(status)) return fmt::format("killed by signal {}", WTERMSIG(status));
+  return "stopped";
+}
+
+pid_t spawn(const fs::path& exe, const std::vector<std::string>& args, const fs::path& log_file) {
+  std::vector<char*> argv;
+  std::string exe_s = exe.string();
+  argv.push_back(exe_s.data());
+  std::vector<std::string> copy = args;
+  for (auto& a : copy) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  const std::string log_s = log_file.string();
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_s.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  posix_spawn_file_actions_addclose(&actions, STDIN_FILENO);
+  pid_t pid = 0;
+  const int error = posix_spawn(&pid, exe_s.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (error != 0) throw_io_error("start", exe, error);
+  return pid;
+}
+
+double measured_ns(const fs::path& summary) {
+  std::ifstream in(summary);
+  if (!in) return NAN;
+  try {
+    const auto j = nlohmann::json::parse(in);
+    return j.value("ns_per_particle_step", nlohmann::json(nullptr)).is_number() ? j["ns_per_particle_step"].get<double>()
+                                                                              : NAN;
+  } catch (const nlohmann::json::exception&) {
+    return NAN;
+  }
+}
+
+}  // namespace
+
+std::string format_duration(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0) return "--:--";
+  const auto s = static_cast<long>(seconds + 0.5);
+  return s >= 3600 ? fmt::format("{}:{:02}:{:02}", s / 3600, (s / 60) % 60, s % 60)
+                   : fmt::format("{}:{:02}", s / 60, s % 60);
+}
+
+fs::path self_executable() { return fs::read_symlink("/proc/self/exe"); }
+
+StudyRunReport run_study_cases(const StudySpec& spec, const std::vector<StudyCase>& cases,
+                               const StudyRunOptions& options, std::ostream& log) {
+  const auto start = Clock::now();
+  const fs::path exe = options.executable.empty() ? self_executable() : options.executable;
+  const int jobs = std::max(1, options.jobs);
+  StudyRunReport report;
+  std::vector<std::size_t> share;
+  if (options.share) {
+    share = *options.share;
+  } else {
+    for (std::size_t i = 0; i < cases.size(); ++i) share.push_back(i);
+  }
+  report.cases = share.size();
+
+  // Check every directory before starting anything: a wrong directory is an input error now,
+  // not an hour into the study.
+  std::deque<Pending> pending;
+  double measured_ns_sum = 0.0;
+  int measured_n = 0;
+  for (std::size_t i : share) {
+    const StudyCase& c = cases.at(i);
+    const fs::path dir = options.directory / c.directory;
+    CaseConfig config = resolve_case(spec, c);
+    const CaseStatus status = case_status(dir);
+    if (status != CaseStatus::not_started) {
+      const CaseConfig existing = load_case_file((dir / "config.toml").string());
+      // time.end may differ only for a run that is not finished (continued further).
+      const std::vector<std::string> differ = differing_keys(existing, config);
+      if (!differ.empty()) {
+        std::string what;
+        for (const auto& key : differ)
+          what += fmt::format("{}{} = {} there, {} in the study", what.empty() ? "" : "; ", key,
+                              toml_value_text(find_case_key(key)->get(existing)),
+                              toml_value_text(find_case_key(key)->get(config)));
+        throw InputError(fmt::format("error: {}: run directory {} holds a different case ({}); remove it or choose "
+                                     "another output directory with -o",
+                                     spec.source, dir.string(), what));
+      }
+    }
+    if (status == CaseStatus::finished) {
+      ++report.skipped;
+      const double ns = measured_ns(dir / "summary.json");
+      if (std::isfinite(ns)) {
+        measured_ns_sum += ns;
+        ++measured_n;
+      }
+      continue;
+    }
+    const double cost = static_cast<double>(couette_fluid_count(config)) * std::round(config.time.end / config.time.dt);
+    pending.push_back({&c, std::move(config), status, cost});
+  }
+
+  const bool tty = isatty(STDERR_FILENO) != 0;
+  double remaining_cost = 0.0, done_cost = 0.0;
+  for (const auto& p : pending) remaining_cost += p.cost;
+  std::vector<Running> running;
+  auto last_shown = Clock::now() - std::chrono::hours(1);
+  const std::string prefix = fmt::format("study {}{}", spec.name, options.label.empty() ? "" : " [" + options.label + "]");
+
+  auto show = [&](bool force) {
+    if (!options.progress) return;
+    const auto now = Clock::now();
+    if (!force && now - last_shown < std::chrono::seconds(tty ? 1 : 30)) return;
+    last_shown = now;
+    const double elapsed = std::chrono::duration<double>(now - start).count();
+    // Time left: from this invocation's throughput once a case has finished (it includes the
+    // parallelism actually achieved), before that from the ns per particle-step of finished
+    // runs (or 1 us, the solver's speed when this was written) spread over the jobs.
+    double left = NAN;
+    if (done_cost > 0.0) {
+      left = remaining_cost * elapsed / done_cost;
+    } else {
+      const double ns = measured_n > 0 ? measured_ns_sum / measured_n : 1000.0;
+      const double parallel = std::min<double>(jobs, static_cast<double>(pending.size() + running.size()));
+      if (parallel > 0) left = std::max(0.0, remaining_cost * ns * 1e-9 / parallel - elapsed);
+    }
+    const std::size_t done = report.skipped + report.ran + report.failed;
+    fmt::print(stderr, "{}{}: {}/{} done ({} skipped, {} failed), {} running, {} elapsed, ~{} left{}", tty ? "\r" : "",
+               prefix, done, report.cases, report.skipped, report.failed, running.size(), format_duration(elapsed),
+               format_duration(left), tty ? "   " : "\n");
+    std::fflush(stderr);
+  };
+
+  show(true);
+  while (!pending.empty() || !running.empty()) {
+    while (static_cast<int>(running.size()) < jobs && !pending.empty()) {
+      Pending job = std::move(pending.front());
+      pending.pop_front();
+      const fs::path dir = options.directory / job.study_case->directory;
+      fs::create_directories(dir);
+      fs::remove(dir / failure_marker);
+      write_file_atomically(dir / "case.toml",
+                            case_to_toml(job.config, fmt::format("{} ({})", version_string, git_revision)));
+      std::vector<std::string> args{"run"};
+      if (job.status == CaseStatus::resumable) {
+        args.insert(args.end(), {"--resume", dir.string()});
+      } else {
+        args.insert(args.end(), {(dir / "case.toml").string(), "-o", dir.string()});
+        if (job.status == CaseStatus::restart) args.emplace_back("--overwrite");
+      }
+      args.insert(args.end(), {"--threads", std::to_string(std::max(1, options.threads)), "--quiet", "--no-plot"});
+      const pid_t pid = spawn(exe, args, dir / "run.log");
+      running.push_back({std::move(job), pid, Clock::now()});
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    for (std::size_t k = 0; k < running.size();) {
+      int status = 0;
+      const pid_t r = waitpid(running[k].pid, &status, WNOHANG);
+      if (r == 0) {
+        ++k;
+        continue;
+      }
+      Running done = std::move(running[k]);
+      running.erase(running.begin() + static_cast<std::ptrdiff_t>(k));
+      remaining_cost -= done.job.cost;
+      const fs::path dir = options.directory / done.job.study_case->directory;
+      const bool ok = r > 0 && WIFEXITED(status) && WEXITSTATUS(status) == 0 && fs::exists(dir / "summary.json");
+      if (ok) {
+        ++report.ran;
+        done_cost += done.job.cost;
+      } else {
+        ++report.failed;
+        const std::string why = r < 0 ? "lost (waitpid failed)" : exit_text(status);
+        const std::string line = fmt::format("case {} ({}) failed: {}; see {}", done.job.study_case->index + 1,
+                                             done.job.study_case->directory, why, (dir / "run.log").string());
+        report.failures.push_back(line);
+        write_file_atomically(dir / failure_marker, fmt::format("{}\n--- last lines of run.log ---\n{}", line,
+                                                                tail_of(dir / "run.log", 20)));
+        if (tty && options.progress) fmt::print(stderr, "\n");
+        log << line << "\n";
+        log.flush();
+      }
+      show(true);
+    }
+    show(false);
+  }
+  if (tty && options.progress) fmt::print(stderr, "\n");
+  report.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return report;
+}
+
+}  // namespace sph

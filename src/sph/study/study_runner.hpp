@@ -1,0 +1,51 @@
+#pragma once
+// Runs the cases of a study, JOBS at a time, each as a child process of the sphlab binary
+// (`sphlab run case.toml -o DIR --threads N --quiet --no-plot`, or `--resume DIR`), so that a
+// crashed or unstable case cannot take the study down and each case is exactly what
+// `sphlab run` would do alone. Resumable: finished cases (summary.json) are skipped, stopped
+// ones (checkpoint.bin) continue, others start over. No MPI here: an MPI caller passes its
+// share of the case indices (case_dealing.hpp).
+#include <filesystem>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sph/study/study_cases.hpp"
+
+namespace sph {
+
+struct StudyRunOptions {
+  std::filesystem::path directory;    ///< the study's output directory; one run directory per case in it
+  int jobs = 1;                       ///< cases at once
+  int threads = 1;                    ///< OpenMP threads of each case
+  std::filesystem::path executable;   ///< the sphlab binary; empty: this process's own (/proc/self/exe)
+  std::optional<std::vector<std::size_t>> share;  ///< case indices to run; empty: all
+  std::string label;                  ///< prefix of the progress line ("rank 1/2")
+  bool progress = true;               ///< progress line on stderr
+};
+
+struct StudyRunReport {
+  std::size_t cases = 0;     ///< in this share
+  std::size_t skipped = 0;   ///< already finished
+  std::size_t ran = 0;       ///< finished now
+  std::size_t failed = 0;
+  std::vector<std::string> failures;  ///< one line each: directory, exit status, log
+  double wall_seconds = 0.0;
+};
+
+/// The running executable, for child processes (/proc/self/exe).
+std::filesystem::path self_executable();
+
+/// Checks every run directory of the share first (one holding a different case is an
+/// InputError naming the keys that differ: a study never mixes results of two cases), then
+/// runs what is left. Each case's resolved case is written to DIR/case.toml first; the
+/// child's output goes to DIR/run.log. A failed case leaves DIR/study_failure.txt and the
+/// others go on.
+StudyRunReport run_study_cases(const StudySpec& spec, const std::vector<StudyCase>& cases,
+                               const StudyRunOptions& options, std::ostream& log);
+
+/// "1:05", "1:02:03", "--:--" for an unknown duration.
+std::string format_duration(double seconds);
+
+}  // namespace sph
