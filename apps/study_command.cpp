@@ -3,12 +3,14 @@
 // the ranks; each rank runs its share, and rank 0 writes results.csv once all are done.
 #include <fmt/format.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <thread>
 
 #ifdef SPHLAB_HAVE_MPI
+#define OMPI_SKIP_MPICXX 1  // the C API only; the deprecated C++ bindings warn
 #include <mpi.h>
 #endif
 
