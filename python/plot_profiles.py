@@ -73,13 +73,20 @@ def read_profiles(path):
 
 
 def choose_times(times, show_all_up_to=8, count=6):
-    """All times if there are few, else `count` of them spread evenly, first and last included."""
+    """All times if there are few; else the first time and `count - 1` times spread
+    geometrically from the first positive time to the last, so that the start-up (where the
+    profiles change, as in the paper's Fig. 3) is shown as well as the steady state."""
     times = sorted(times)
     if len(times) <= show_all_up_to:
         return times
-    last = len(times) - 1
-    indices = sorted({round(i * last / (count - 1)) for i in range(count)})
-    return [times[i] for i in indices]
+    positive = [t for t in times if t > 0]
+    chosen = {times[0], times[-1]}
+    if positive:
+        lo, hi, n = positive[0], positive[-1], count - 1
+        for i in range(n):
+            target = lo * (hi / lo) ** (i / (n - 1)) if n > 1 else hi
+            chosen.add(min(positive, key=lambda t: abs(math.log(t / target))))
+    return sorted(chosen)
 
 
 def _normalise(key):

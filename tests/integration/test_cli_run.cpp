@@ -74,7 +74,7 @@ TEST_F(CliRun, WritesEveryOutputOfARunDirectory) {
     EXPECT_TRUE(ts.has(c)) << c;
   const sph::CsvTable prof = sph::read_csv(run / "profiles.csv");
   for (const char* c : {"t", "x", "v_sph", "v_series"}) EXPECT_TRUE(prof.has(c)) << c;
-  EXPECT_EQ(prof.rows.size(), 2u * 38u);  // t = 0 and the last step, 38 columns
+  EXPECT_EQ(prof.rows.size(), 3u * 38u);  // t = 0, 1, 2, 38 columns each
   const auto summary = nlohmann::json::parse(slurp(run / "summary.json"));
   for (const char* k : {"ratio", "mach", "reynolds", "effective_viscosity", "nominal_viscosity", "dissipation",
                         "rightmost_velocity_error", "particles", "steps", "wall_seconds", "ns_per_particle_step"})

@@ -7,11 +7,12 @@
 namespace sph {
 
 CellGrid::CellGrid(double x_min, double x_max, double H, double radius) : x_min_(x_min) {
-  if (!(radius > 0.0) || H < 3.0 * radius)
-    throw std::invalid_argument("CellGrid: the periodic length must be at least 3 search radii");
+  if (!(radius > 0.0) || !(H >= 2.0 * radius))
+    throw std::invalid_argument("CellGrid: the periodic length must be at least 2 search radii");
   nx_ = std::max(1, static_cast<int>(std::floor((x_max - x_min) / radius)) + 1);
-  ny_ = std::max(3, static_cast<int>(std::floor(H / radius)));
-  // x: cells exactly `radius` wide (the last may stick out); y: H split into ny equal cells.
+  const int rows = static_cast<int>(std::floor(H / radius));
+  ny_ = rows >= 4 ? rows - rows % 2 : 1;
+  // x: cells exactly `radius` wide (the last may stick out); y: H split into ny equal rows.
   inv_cell_x_ = 1.0 / radius;
   inv_cell_y_ = static_cast<double>(ny_) / H;
 }
@@ -22,19 +23,19 @@ int CellGrid::cell_of(double x, double y) const {
   return cell_index(cx, cy);
 }
 
-void CellGrid::bin(std::span<const double> x, std::span<const double> y) {
-  const std::size_t n = x.size();
-  const int n_cells = nx_ * ny_;
+void CellGrid::sort(std::span<const double> x, std::span<const double> y, std::size_t first, std::size_t last,
+                    std::span<std::int32_t> order, std::vector<std::int32_t>& start) {
+  const std::size_t n = last - first;
+  const int cells = n_cells();
   cell_.resize(n);
-  start_.assign(static_cast<std::size_t>(n_cells) + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    cell_[i] = cell_of(x[i], y[i]);
-    ++start_[static_cast<std::size_t>(cell_[i]) + 1];
+  start.assign(static_cast<std::size_t>(cells) + 1, 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    cell_[k] = cell_of(x[first + k], y[first + k]);
+    ++start[static_cast<std::size_t>(cell_[k]) + 1];
   }
-  for (int c = 0; c < n_cells; ++c) start_[c + 1] += start_[c];
-  sorted_.resize(n);
-  fill_.assign(start_.begin(), start_.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) sorted_[fill_[cell_[i]]++] = static_cast<std::int32_t>(i);
+  for (int c = 0; c < cells; ++c) start[c + 1] += start[c];
+  fill_.assign(start.begin(), start.end() - 1);
+  for (std::size_t k = 0; k < n; ++k) order[fill_[cell_[k]]++] = static_cast<std::int32_t>(first + k);
 }
 
 }  // namespace sph

@@ -1,7 +1,16 @@
 #pragma once
-// A uniform grid of square cells at least one search radius wide, periodic in y, open in x.
-// It bins particles (counting sort) and lists the 3x3 block of cells around each cell. No
-// physics here.
+// A uniform grid of cells at least one search radius on a side, periodic in y, open in x, and
+// a stable counting sort of particles by cell. No physics here.
+//
+// Cells are numbered row by row (cell = row * nx + column, a row being a band of constant y),
+// so that the three cells of one row around a column are consecutive: once particles are
+// sorted by cell, the candidates of a particle in one row are one contiguous index range, and
+// in a long periodic channel all the neighbours of a particle lie within a few rows of it in
+// memory.
+//
+// The number of rows is even (and at least 4) or 1: the half neighbour lists give each pair
+// to the particle in the lower row (rows of one colour of a two-colouring then never share a
+// pair, see verlet_list.hpp); a channel shorter than 4 search radii gets one row.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -11,28 +20,28 @@ namespace sph {
 class CellGrid {
  public:
   /// Cells of side >= radius covering x in [x_min, x_max] and y in [0, H).
-  /// Needs H >= 3 radius so that the 3x3 stencil never visits a cell twice.
+  /// Needs H >= 2 radius (below that the minimum image is ambiguous).
   CellGrid(double x_min, double x_max, double H, double radius);
 
   [[nodiscard]] int nx() const { return nx_; }
   [[nodiscard]] int ny() const { return ny_; }
+  [[nodiscard]] int n_cells() const { return nx_ * ny_; }
   [[nodiscard]] int cell_of(double x, double y) const;
-  [[nodiscard]] int cell_x(int cell) const { return cell / ny_; }
-  [[nodiscard]] int cell_y(int cell) const { return cell % ny_; }
-  [[nodiscard]] int cell_index(int cx, int cy) const { return cx * ny_ + cy; }
+  [[nodiscard]] int row_of_cell(int cell) const { return cell / nx_; }
+  [[nodiscard]] int column_of_cell(int cell) const { return cell % nx_; }
+  [[nodiscard]] int cell_index(int column, int row) const { return row * nx_ + column; }
 
-  /// Bins the given positions: afterwards particles_in(c) lists the particles of cell c in
-  /// increasing index order.
-  void bin(std::span<const double> x, std::span<const double> y);
-  [[nodiscard]] std::span<const std::int32_t> particles_in(int cell) const {
-    return {sorted_.data() + start_[cell], static_cast<std::size_t>(start_[cell + 1] - start_[cell])};
-  }
-  [[nodiscard]] std::span<const std::int32_t> cell_of_particle() const { return cell_; }
+  /// Stable counting sort of particles [first, last) by cell: afterwards order[k] (k in
+  /// [0, last - first)) is the particle that goes to place first + k, and the particles of
+  /// cell c go to places first + start[c] .. first + start[c + 1]. Allocates nothing once the
+  /// buffers have their size.
+  void sort(std::span<const double> x, std::span<const double> y, std::size_t first, std::size_t last,
+            std::span<std::int32_t> order, std::vector<std::int32_t>& start);
 
  private:
   double x_min_, inv_cell_x_, inv_cell_y_;
   int nx_, ny_;
-  std::vector<std::int32_t> cell_, start_, sorted_, fill_;
+  std::vector<std::int32_t> cell_, fill_;
 };
 
 }  // namespace sph

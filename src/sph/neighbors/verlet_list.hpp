@@ -1,14 +1,37 @@
 #pragma once
-// Neighbour lists with a skin (Verlet 1967), kept across steps. Each centre particle i gets
-// the full list of particles j != i within r_c + skin at build time, in increasing j. The
-// list is rebuilt, and the particles re-sorted by cell, only when some particle has moved
-// more than skin/2 since the last build: until then no pair can have come from beyond
-// r_c + skin to within r_c, so filtering r < r_c in the pair loops gives exactly the pairs
-// of a rebuild every step.
+// Neighbour lists with a skin (Verlet 1967), kept across steps, as half lists: every pair of
+// particles within r_c + skin at build time is stored once, by its owner, so that the pair
+// loops evaluate the kernel once per pair and apply the result to both particles (Newton's
+// third law).
 //
-// Full lists (each pair seen from both sides) let every pair loop gather into its own
-// particle only: no write conflicts, and sums in a fixed order whatever the thread count.
+// Ownership and thread-count independence. Particles are sorted by cell, cells numbered row
+// by row (cell_grid.hpp), rows at least r_c + skin high, so a pair joins particles of the same
+// row or of adjacent rows. A pair belongs to the particle of the lower row (row r owns its
+// pairs with row r + 1, periodically), within a row to the lower index. Row r's pairs then
+// touch rows r and r + 1 only, so rows of one parity never share a particle: the pair loops
+// run all even rows in parallel, then all odd rows, each row by one thread in index order.
+// Every particle's sum is therefore accumulated in one fixed order — fixed by the lists, not by
+// the threads — and the results are bit-identical for any thread count. (A channel shorter
+// than 4 search radii has a single row, done by one thread.)
+//
+// Each owner's list holds its fluid neighbours first, then its boundary neighbours, each part
+// in increasing index order. Pairs of two particles at or beyond n_centres (boundary particles
+// that need no density) are left out.
+//
+// When to rebuild. A pair that was not listed had |x_ij| >= r_c + skin at the build; it can
+// now interact only if its separation has changed by more than the skin, i.e.
+// |d_i - d_j| > skin, with d the displacement since the build. displacement_bound() bounds
+// |d_i - d_j| over every pair that could interact now, using three facts: for any linear field
+// u(x) = u0 + G x, |d_i - d_j| <= |d_i - u(x_i)| + |d_j - u(x_j)| + |G| r_c for a pair within
+// r_c (a shear flow moves neighbours together, so fitting u to the displacements gives a bound
+// far below 2 max |d|); boundary particles of one wall move rigidly, so their pairs with each
+// other never change and a fluid particle's pairs with a wall change by |d_i - d_wall|; and a
+// fluid particle farther than r_c in x from a wall cannot interact with it. The lists are
+// rebuilt when the bound exceeds the skin, so filtering r < r_c in the pair loops gives
+// exactly the pairs of a rebuild every step. A non-finite position gives an infinite bound.
+#include <array>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -20,37 +43,83 @@ namespace sph {
 
 class VerletList {
  public:
-  /// cutoff: interaction radius r_c; skin: absolute skin length; n_centres: list owners are
-  /// particles [0, n_centres) (fluid only, or all particles when boundary particles need
-  /// a summation density).
+  /// cutoff: interaction radius r_c; skin: absolute skin length; n_centres: particles
+  /// [0, n_centres) need a summation density and get full lists from neighbors_of (fluid
+  /// only, or all particles when boundary particles need a density).
   VerletList(double cutoff, double skin, PeriodicY periodic, std::size_t n_centres);
+  ~VerletList();
+  VerletList(VerletList&&) noexcept;
+  VerletList& operator=(VerletList&&) noexcept;
 
-  /// True when a particle has moved more than skin/2 since the last build (or on NaN).
+  /// An upper bound on the change of separation, since the last build, of any pair that can
+  /// now be within the cut-off (see above); +inf if a position is not finite.
+  [[nodiscard]] double displacement_bound(const Particles& particles) const;
+  /// As displacement_bound, called by every thread of an enclosing parallel region (each gets
+  /// the same value). Allocates nothing.
+  [[nodiscard]] double displacement_bound_in_team(const Particles& particles) const;
+  /// True before the first build, when the particle count changed, or when the bound exceeds
+  /// the skin (or is not finite).
   [[nodiscard]] bool needs_rebuild(const Particles& particles) const;
+  [[nodiscard]] bool needs_rebuild_for(const Particles& particles, double bound) const;
 
   /// Re-sorts the particles by cell (fluid among fluid, boundary among boundary) and
   /// rebuilds the lists.
   void rebuild(Particles& particles);
 
-  [[nodiscard]] std::span<const std::int32_t> neighbors_of(std::size_t i) const {
-    return {indices_.data() + offsets_[i], static_cast<std::size_t>(offsets_[i + 1] - offsets_[i])};
-  }
+  // ---- the half lists, for the pair loops ----
+  struct Row {
+    std::size_t fluid_begin, fluid_end, boundary_begin, boundary_end;  ///< owners in this row
+  };
+  [[nodiscard]] std::size_t n_rows() const { return rows_.size(); }
+  [[nodiscard]] const Row& row(std::size_t r) const { return rows_[r]; }
+  /// Entries [begin(i), fluid_end(i)) are i's fluid neighbours, [fluid_end(i), end(i)) its
+  /// boundary ones, all indices into entries(). entries() is followed by kEntryPadding valid
+  /// indices, so a vector loop may read a little past a list's end.
+  [[nodiscard]] std::size_t begin(std::size_t i) const { return static_cast<std::size_t>(offsets_[i]); }
+  [[nodiscard]] std::size_t fluid_end(std::size_t i) const { return begin(i) + static_cast<std::size_t>(fluid_count_[i]); }
+  [[nodiscard]] std::size_t end(std::size_t i) const { return static_cast<std::size_t>(offsets_[i + 1]); }
+  [[nodiscard]] const std::int32_t* entries() const { return indices_.data(); }
+  [[nodiscard]] std::size_t total_entries() const { return static_cast<std::size_t>(offsets_.back()); }
+  static constexpr std::size_t kEntryPadding = 16;
+
+  // ---- full lists (each pair from both sides), for observers and tests ----
+  /// Every j != i within r_c + skin at the build, in increasing j, for i < n_centres. Built
+  /// from the half lists on first use after a rebuild (thread-safe).
+  [[nodiscard]] std::span<const std::int32_t> neighbors_of(std::size_t i) const;
+
   [[nodiscard]] std::size_t n_centres() const { return n_centres_; }
-  [[nodiscard]] std::size_t total_entries() const { return indices_.size(); }
   [[nodiscard]] long builds() const { return builds_; }
   [[nodiscard]] double cutoff() const { return cutoff_; }
+  [[nodiscard]] double skin() const { return skin_; }
   [[nodiscard]] const PeriodicY& periodic() const { return periodic_; }
 
  private:
-  void sort_by_cell(Particles& particles);
-  void build_lists(const Particles& particles);
+  /// Per-row partial results of the displacement check, combined in row order.
+  struct RowCheck {
+    double n = 0, sx = 0, sxx = 0, sdx = 0, sdy = 0, sxdx = 0, sxdy = 0;  ///< fit sums (fluid)
+    std::array<double, 3> rigid2{}, x_min{}, x_max{};  ///< per ParticleKind (boundary)
+    double plain2 = 0, fit2 = 0;                       ///< fluid residuals, squared
+    std::array<double, 3> to_wall2{};                  ///< fluid vs each wall, squared
+    bool finite = true;
+  };
+  struct FullView;
+
+  void sort_by_cell(Particles& particles, CellGrid& grid);
+  void build_lists(const Particles& particles, const CellGrid& grid);
+  void build_full_view() const;
 
   double cutoff_, skin_, radius_;
   PeriodicY periodic_;
   std::size_t n_centres_;
+  std::size_t n_fluid_ = 0;
   long builds_ = 0;
-  std::vector<std::int32_t> offsets_, indices_, counts_, order_;
+  std::vector<Row> rows_;
+  std::vector<std::int64_t> offsets_{0};
+  std::vector<std::int32_t> fluid_count_, indices_, order_, fluid_cells_, boundary_cells_;
   std::vector<double> x_built_, y_built_;
+  std::array<std::int32_t, 3> representative_{-1, -1, -1};  ///< one particle per wall kind
+  mutable std::vector<RowCheck> row_checks_;
+  std::unique_ptr<FullView> full_;
 };
 
 }  // namespace sph

@@ -69,7 +69,7 @@ struct InitialConfig {
 
 struct OutputConfig {
   double every = 1.0;              ///< time between rows of timeseries.csv
-  double profiles_every = 10.0;    ///< time between profiles in profiles.csv
+  double profiles_every = 1.0;     ///< time between profiles in profiles.csv
   double snapshots_every = 50.0;   ///< time between VTU snapshots; 0 = first and last only
   double checkpoint_every = 100.0; ///< time between checkpoints; 0 = only at the end
 };

@@ -1,11 +1,17 @@
 #pragma once
 // The state of one Couette run and its step pipeline (STYLE 5, 6):
-//   place walls -> neighbour upkeep -> density -> pressure -> forces -> integrate -> guard.
+//   integrate -> place walls -> neighbour upkeep -> density (+ pressure) -> forces -> guard.
 // Forces never move particles; the integrator does; the wall ramp is a function of time;
 // observation (observation.hpp) reads the state and never changes it.
+//
+// Performance (docs/performance.md): a step is one OpenMP parallel region (two when the lists
+// are rebuilt); the pair loops run over half lists (verlet_list.hpp), one kernel evaluation
+// per pair, applied to both particles, rows of one parity in parallel, so that the results
+// are bit-identical whatever the thread count. Nothing is allocated in a step without a rebuild.
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "sph/core/periodic.hpp"
 #include "sph/kernels/kernel.hpp"
@@ -58,12 +64,26 @@ class Simulation {
   void check_state() const;
 
  private:
-  void place_walls(double t);
-  void update_neighbors();
-  void compute_density();
-  void compute_pressure();
-  void compute_forces();
-  void evaluate_state();  ///< density, pressure, forces at the current positions
+  /// Per-row results of the guard, combined in row order.
+  struct RowGuard {
+    double max_density_deviation = 0.0;
+    bool inside = true;
+  };
+
+  // Each *_in_team function is called by every thread of a parallel region (or outside one,
+  // by a single thread) and shares its loops among them.
+  void integrate_in_team();
+  void finish_velocity_verlet_in_team();
+  void place_walls_in_team(double t);
+  template <class Kernel>
+  void density_in_team(const Kernel& kernel);
+  void forces_in_team();
+  void derive_row(std::size_t row);  ///< rho, P, P/rho^2, 1/rho of one row's particles
+  void evaluate_state_in_team();     ///< density, pressure, forces at the current positions
+  void evaluate_state();
+  void rebuild_now();    ///< diagnose the state, then rebuild_lists
+  void rebuild_lists();  ///< re-sort, rebuild, refresh what depends on the order
+  void guard();        ///< the cheap every-step check; the full diagnosis when it trips
 
   CaseConfig config_;
   Resolution resolution_;
@@ -75,6 +95,11 @@ class Simulation {
   VerletList neighbors_;
   StageTimers timers_;
   std::vector<double> vx_half_, vy_half_;  ///< velocity Verlet only
+  std::vector<double> pair_f_;             ///< (1/r) dW/dr of each listed pair, 0 beyond r_c
+  std::vector<double> p_over_rho2_, inv_rho_;
+  std::vector<double> wall_plane_, wall_sign_;  ///< boundary j: d_i = plane_j + sign_j x_i (eq. 8)
+  std::vector<RowGuard> row_guard_;
+  bool boundary_density_ = false;  ///< boundary particles take a summation density
   std::int64_t step_index_ = 0;
   std::int32_t tracked_id_ = -1;
   double max_density_deviation_ = 0.0;

@@ -60,14 +60,19 @@ void check_assignment(const StudyAssignment& a, const std::string& source, const
 
 /// The entries of [study.grid] / [study.set] / one [[study.case]] as dotted keys: quoted
 /// ("fluid.stiffness" = ...) or nested (fluid.stiffness = ... makes a sub-table) alike.
-void flatten(const toml::table& table, const std::string& prefix,
-             std::vector<std::pair<std::string, const toml::node*>>& out) {
+struct FlatEntry {
+  std::string first;          ///< dotted key
+  const toml::node* second;   ///< its value
+  toml::source_position key_at;
+};
+
+void flatten(const toml::table& table, const std::string& prefix, std::vector<FlatEntry>& out) {
   for (const auto& [key, node] : table) {
     const std::string name = prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
     if (const auto* inner = node.as_table())
       flatten(*inner, name, out);
     else
-      out.emplace_back(name, &node);
+      out.push_back({name, &node, key.source().begin});
   }
   std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) {
     const auto pa = a.second->source().begin, pb = b.second->source().begin;
@@ -141,9 +146,10 @@ StudySpec load_study_string(std::string_view text, const std::string& source, co
     return node->as_table();
   };
   if (const toml::table* grid = sub_table("grid")) {
-    std::vector<std::pair<std::string, const toml::node*>> entries;
+    std::vector<FlatEntry> entries;
     flatten(*grid, "", entries);
-    for (const auto& [key, node] : entries) {
+    for (const auto& [key, node, key_at] : entries) {
+      if (find_case_key(key) == nullptr) check_assignment({key, "0", 0, 0}, source, key_at);  // unknown key
       const auto at = node->source().begin;
       const auto* values = node->as_array();
       if (values == nullptr || values->empty())
@@ -159,9 +165,10 @@ StudySpec load_study_string(std::string_view text, const std::string& source, co
     }
   }
   if (const toml::table* set = sub_table("set")) {
-    std::vector<std::pair<std::string, const toml::node*>> entries;
+    std::vector<FlatEntry> entries;
     flatten(*set, "", entries);
-    for (const auto& [key, node] : entries) {
+    for (const auto& [key, node, key_at] : entries) {
+      if (find_case_key(key) == nullptr) check_assignment({key, "0", 0, 0}, source, key_at);
       for (const StudyAxis& axis : spec.grid)
         if (axis.key == key)
           fail(source, node->source().begin,
@@ -175,11 +182,14 @@ StudySpec load_study_string(std::string_view text, const std::string& source, co
     if (array == nullptr || !array->is_array_of_tables())
       fail(source, cases->source().begin, "'study.case' must be an array of tables: write each case as [[study.case]]");
     for (const toml::node& c : *array) {
-      std::vector<std::pair<std::string, const toml::node*>> entries;
+      std::vector<FlatEntry> entries;
       flatten(*c.as_table(), "", entries);
       if (entries.empty()) fail(source, c.source().begin, "an empty [[study.case]]: give at least one key = value");
       std::vector<StudyAssignment> assignments;
-      for (const auto& [key, node] : entries) assignments.push_back(make_assignment(key, *node, source, "value of"));
+      for (const auto& [key, node, key_at] : entries) {
+        if (find_case_key(key) == nullptr) check_assignment({key, "0", 0, 0}, source, key_at);
+        assignments.push_back(make_assignment(key, *node, source, "value of"));
+      }
       spec.cases.push_back(std::move(assignments));
     }
   }

@@ -47,7 +47,28 @@ struct Running {
   Pending job;
   pid_t pid;
   Clock::time_point start;
+  double t_start;  ///< simulated time when it started (a resumed run starts late)
 };
+
+/// The time of the last row of a run's timeseries.csv (0 when there is none): how far a running
+/// case has got, read from the end of the file without reading it all.
+double last_time(const fs::path& timeseries) {
+  std::ifstream in(timeseries, std::ios::binary | std::ios::ate);
+  if (!in) return 0.0;
+  const std::streamoff size = in.tellg();
+  const std::streamoff from = std::max<std::streamoff>(0, size - 4096);
+  in.seekg(from);
+  std::string tail(static_cast<std::size_t>(size - from), '\0');
+  in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
+  while (!tail.empty() && tail.back() == '\n') tail.pop_back();
+  const auto start = tail.rfind('\n');
+  if (start == std::string::npos) return 0.0;
+  try {
+    return std::stod(tail.substr(start + 1));
+  } catch (const std::exception&) {
+    return 0.0;  // the header line, or a line being written
+  }
+}
 
 std::string tail_of(const fs::path& file, std::size_t lines) {
   std::ifstream in(file);
@@ -179,12 +200,19 @@ StudyRunReport run_study_cases(const StudySpec& spec, const std::vector<StudyCas
     if (!force && now - last_shown < std::chrono::seconds(tty ? 1 : 30)) return;
     last_shown = now;
     const double elapsed = std::chrono::duration<double>(now - start).count();
-    // Time left: from this invocation's throughput once a case has finished (it includes the
-    // parallelism actually achieved), before that from the ns per particle-step of finished
-    // runs (or 1 us, the solver's speed when this was written) spread over the jobs.
+    // Time left: from this invocation's throughput in particle-steps (finished cases plus the
+    // progress of the running ones, read from their timeseries.csv), which includes the
+    // parallelism and the load actually met; before any progress, from the ns per
+    // particle-step of finished runs (or 1 us, the solver's speed when this was written).
+    double partial = 0.0;
+    for (const Running& r : running) {
+      const double end = r.job.config.time.end;
+      const double t = last_time(options.directory / r.job.study_case->directory / "timeseries.csv");
+      if (end > 0.0 && t > r.t_start) partial += r.job.cost * std::min(1.0, (t - r.t_start) / end);
+    }
     double left = NAN;
-    if (done_cost > 0.0) {
-      left = remaining_cost * elapsed / done_cost;
+    if (done_cost + partial > 0.0) {
+      left = (remaining_cost - partial) * elapsed / (done_cost + partial);
     } else {
       const double ns = measured_n > 0 ? measured_ns_sum / measured_n : 1000.0;
       const double parallel = std::min<double>(jobs, static_cast<double>(pending.size() + running.size()));
@@ -215,8 +243,9 @@ StudyRunReport run_study_cases(const StudySpec& spec, const std::vector<StudyCas
         if (job.status == CaseStatus::restart) args.emplace_back("--overwrite");
       }
       args.insert(args.end(), {"--threads", std::to_string(std::max(1, options.threads)), "--quiet", "--no-plot"});
+      const double t_start = job.status == CaseStatus::resumable ? last_time(dir / "timeseries.csv") : 0.0;
       const pid_t pid = spawn(exe, args, dir / "run.log");
-      running.push_back({std::move(job), pid, Clock::now()});
+      running.push_back({std::move(job), pid, Clock::now(), t_start});
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
     for (std::size_t k = 0; k < running.size();) {

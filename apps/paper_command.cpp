@@ -1,0 +1,122 @@
+// sphlab paper [--fig N]... [-j JOBS] [--protocol paper|quick]: the paper's Figures 3-7 and the
+// eq. (14) criterion with one command. Runs the study files the figure needs (reusing finished
+// runs: the studies are resumable), `sphlab order` on the Fig. 4 runs, then
+// python/plot_paper.py, which draws docs/paper/figN.png and writes the tables.
+#include <fmt/format.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <set>
+#include <thread>
+
+#include "command_registry.hpp"
+#include "sph/core/error.hpp"
+#include "sph/simulation/plot.hpp"
+#include "sph/study/study_results.hpp"
+#include "sph/study/study_runner.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct PaperArguments {
+  std::vector<int> figures;
+  int jobs = 0, threads = 1;
+  std::string protocol = "paper", runs, out, studies;
+  bool no_run = false;
+};
+
+/// The studies each figure reads (Fig. 7 takes K = 1.625, 6.5, 26 at V0 = 0.025 from fig5).
+const std::map<int, std::vector<std::string>> figure_studies{
+    {3, {"fig3"}}, {4, {"fig4"}}, {5, {"fig5"}}, {6, {"fig6"}}, {7, {"fig5", "fig7"}}};
+
+std::string shell_quoted(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+int run_command(const std::string& command) {
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+}
+
+int paper(const PaperArguments& a) {
+  if (a.protocol != "paper" && a.protocol != "quick")
+    throw sph::InputError(fmt::format("error: --protocol must be paper or quick, got \"{}\"", a.protocol));
+  std::vector<int> figures = a.figures.empty() ? std::vector<int>{3, 4, 5, 6, 7} : a.figures;
+  for (int f : figures)
+    if (!figure_studies.count(f)) throw sph::InputError(fmt::format("error: --fig must be 3, 4, 5, 6 or 7, got {}", f));
+  const fs::path source = SPHLAB_SOURCE_DIR;
+  const fs::path studies = !a.studies.empty() ? fs::path(a.studies)
+                           : a.protocol == "paper" ? source / "studies" : source / "studies" / "quick";
+  const fs::path runs = !a.runs.empty() ? fs::path(a.runs) : fs::path("runs") / a.protocol;
+  const fs::path out = !a.out.empty() ? fs::path(a.out) : source / "docs" / "paper";
+  std::set<std::string> needed;
+  for (int f : figures) needed.insert(figure_studies.at(f).begin(), figure_studies.at(f).end());
+
+  int failures = 0;
+  std::string timing = "{";
+  for (const std::string& name : needed) {
+    const fs::path file = studies / (name + ".toml");
+    const sph::StudySpec spec = sph::load_study_file(file);
+    const auto cases = sph::expand_study(spec);
+    sph::StudyRunOptions options;
+    options.directory = runs / name;
+    options.threads = std::max(1, a.threads);
+    options.jobs = a.jobs > 0 ? a.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / options.threads);
+    double wall = 0.0;
+    if (!a.no_run) {
+      std::cout << fmt::format("study {} ({}): {} cases in {}\n", name, file.string(), cases.size(),
+                               options.directory.string());
+      const sph::StudyRunReport report = sph::run_study_cases(spec, cases, options, std::cerr);
+      wall = report.wall_seconds;
+      failures += static_cast<int>(report.failed);
+      std::cout << fmt::format("  {} run, {} skipped, {} failed, {:.0f} s\n", report.ran, report.skipped, report.failed,
+                               report.wall_seconds);
+    }
+    sph::write_results(spec, cases, options.directory);
+    timing += fmt::format("{}\"{}\": {}", timing.size() > 1 ? ", " : "", name, wall);
+    if (name == "fig4")
+      for (const auto& c : cases) {
+        const fs::path dir = options.directory / c.directory;
+        if (fs::exists(dir / "summary.json"))
+          run_command(fmt::format("{} order {} > /dev/null", shell_quoted(sph::self_executable().string()), shell_quoted(dir.string())));
+      }
+  }
+  timing += "}";
+  std::string figure_list;
+  for (int f : figures) figure_list += fmt::format("{}{}", figure_list.empty() ? "" : ",", f);
+  const std::string command =
+      fmt::format("{} {} --runs {} --out {} --protocol {} --fig {} --study-seconds {}", shell_quoted(sph::plot_python()),
+                  shell_quoted(sph::python_script("plot_paper.py").string()), shell_quoted(runs.string()), shell_quoted(out.string()),
+                  a.protocol, figure_list, shell_quoted(timing));
+  std::cout << command << "\n";
+  const int status = run_command(command);
+  if (status != 0) std::cerr << fmt::format("error: plot_paper.py failed with exit status {}\n", status);
+  return status != 0 ? 1 : failures > 0 ? 1 : 0;
+}
+
+const sphlab_cli::CommandRegistration registration(40, [](CLI::App& app) -> std::function<int()> {
+  auto args = std::make_shared<PaperArguments>();
+  auto* cmd = app.add_subcommand(
+      "paper", "reproduce the paper's Figs. 3-7 and eq. (14): run the studies in studies/ (finished runs are reused) "
+               "and draw docs/paper/figN.png with matplotlib (docs/paper/README.md)");
+  cmd->add_option("--fig", args->figures, "figure 3, 4, 5, 6 or 7 (repeatable; default all)");
+  cmd->add_option("-j,--jobs", args->jobs, "cases at once (default one per core: faster than threads for these small cases)");
+  cmd->add_option("--threads", args->threads, "OpenMP threads per case (default 1)");
+  cmd->add_option("--protocol", args->protocol,
+                  "paper: ramp over t = 1e4, window 1e4 (studies/*.toml; hours to days here); quick: a short "
+                  "protocol for looks (studies/quick/*.toml; not validated against the paper's, see docs/paper/README.md)");
+  cmd->add_option("--runs", args->runs, "where the study directories go (default runs/<protocol>)");
+  cmd->add_option("--out", args->out, "where figures and tables go (default the source tree's docs/paper)");
+  cmd->add_option("--studies", args->studies, "directory of the study files (default the source tree's studies/ or studies/quick/)");
+  cmd->add_flag("--no-run", args->no_run, "only draw from the runs there are (unfinished cases are left out)");
+  return [args] { return paper(*args); };
+});
+
+}  // namespace

@@ -1,0 +1,101 @@
+// `sphlab study` end to end on a 2-case smoke study (time.end = 1, a fraction of a second per
+// case): results.csv, skipping finished cases when started again, resuming a stopped case,
+// refusing a directory that holds a different case, and 2 MPI ranks on one machine.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <sys/wait.h>
+
+#include "sph/io/csv_reader.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int status;
+  std::string output;
+};
+
+Result shell(const std::string& command) {
+  Result r{0, ""};
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  std::array<char, 4096> buffer{};
+  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) r.output += buffer.data();
+  const int status = pclose(pipe);
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+fs::path smoke_study(const std::string& name, double end) {
+  const fs::path dir = fs::temp_directory_path() / ("sphlab_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "smoke.toml") << "[study]\nname = \"smoke\"\n[study.grid]\n\"walls.right_velocity\" = [0.1, 0.2]\n"
+                                       "[study.set]\n\"time.end\" = " << end << "\n\"output.checkpoint_every\" = 0.5\n";
+  return dir;
+}
+
+std::size_t finished_rows(const fs::path& results) {
+  std::ifstream in(results);
+  std::size_t n = 0;
+  for (std::string line; std::getline(in, line);) n += line.find(",finished,") != std::string::npos;
+  return n;
+}
+
+TEST(StudySmoke, RunsSkipsResumesAndRefusesAChangedCase) {
+  const fs::path dir = smoke_study("study_smoke", 1.0);
+  const std::string study = std::string(SPHLAB_EXE) + " study " + (dir / "smoke.toml").string() + " -o " +
+                            (dir / "out").string() + " -j 2";
+  const Result first = shell(study);
+  ASSERT_EQ(first.status, 0) << first.output;
+  EXPECT_NE(first.output.find("2 run, 0 skipped"), std::string::npos) << first.output;
+  EXPECT_EQ(finished_rows(dir / "out" / "results.csv"), 2u);
+  const sph::CsvTable t = sph::read_csv(dir / "out" / "results.csv");
+  EXPECT_EQ(t.rows[0][t.index("walls.right_velocity")], 0.1);
+  EXPECT_GT(t.rows[1][t.index("mu_ratio")], 0.0);
+  // t = 1 is far from steady (the start-up transient lasts ~10): flagged, and said so.
+  EXPECT_EQ(t.rows[0][t.index("steady")], 0.0);
+  EXPECT_NE(first.output.find("NOT steady"), std::string::npos);
+
+  const Result second = shell(study);
+  ASSERT_EQ(second.status, 0) << second.output;
+  EXPECT_NE(second.output.find("0 run, 2 skipped"), std::string::npos) << second.output;
+
+  // A stopped case: checkpoint, no summary -> resumed, the other skipped.
+  const fs::path case1 = dir / "out" / "walls.right_velocity=0.2";
+  ASSERT_TRUE(fs::exists(case1 / "checkpoint.bin"));
+  fs::remove(case1 / "summary.json");
+  const Result third = shell(study);
+  ASSERT_EQ(third.status, 0) << third.output;
+  EXPECT_NE(third.output.find("1 run, 1 skipped"), std::string::npos) << third.output;
+  EXPECT_TRUE(fs::exists(case1 / "summary.json"));
+  EXPECT_EQ(finished_rows(dir / "out" / "results.csv"), 2u);
+
+  // The study changed under the same directory: refused, naming the key.
+  std::ofstream(dir / "smoke.toml", std::ios::app) << "\"fluid.stiffness\" = 2.0\n";
+  const Result changed = shell(study);
+  EXPECT_EQ(changed.status, 2) << changed.output;
+  EXPECT_NE(changed.output.find("holds a different case (fluid.stiffness = 1.625 there, 2.0 in the study)"),
+            std::string::npos)
+      << changed.output;
+  fs::remove_all(dir);
+}
+
+TEST(StudySmoke, TwoMpiRanksShareTheCasesAndRankZeroWritesResults) {
+  if (shell("command -v mpirun").status != 0) GTEST_SKIP() << "mpirun not found";
+  const fs::path dir = smoke_study("study_mpi", 1.0);
+  const Result r = shell("mpirun --allow-run-as-root --oversubscribe -np 2 " + std::string(SPHLAB_EXE) + " study " +
+                         (dir / "smoke.toml").string() + " -o " + (dir / "out").string() + " -j 1");
+  if (r.output.find("built without MPI") != std::string::npos) GTEST_SKIP() << "sphlab built without MPI";
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("dealt over 2 MPI ranks"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("rank 0: 1 run"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("rank 1: 1 run"), std::string::npos) << r.output;
+  EXPECT_EQ(finished_rows(dir / "out" / "results.csv"), 2u);
+  fs::remove_all(dir);
+}
+
+}  // namespace
