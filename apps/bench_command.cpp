@@ -1,4 +1,5 @@
-// sphlab bench [--particles N] [--steps S] [--threads T] [--repeats R] [--start steady|rest] [--json]:
+// sphlab bench [--particles N] [--steps S] [--threads T] [--repeats R] [--start steady|rest]
+//              [--set key=value]... [--json]:
 // times the real Couette step end to end (sph/simulation/benchmark.hpp, docs/performance.md).
 #include <fmt/format.h>
 
@@ -16,6 +17,7 @@ struct BenchArguments {
   long steps = 0, warmup = 20;
   int threads = 0, repeats = 5;
   std::string start = "steady";
+  std::vector<std::string> sets;
   bool json = false;
 };
 
@@ -32,10 +34,13 @@ const sphlab_cli::CommandRegistration registration(50, [](CLI::App& app) -> std:
       ->check(CLI::Range(1, 1000));
   cmd->add_option("--start", args->start, "initial flow: steady (linear profile, default) or rest")
       ->check(CLI::IsMember({"steady", "rest"}));
+  cmd->add_option("--set", args->sets,
+                  "override a case key, key=value (not domain.*: the bench sets the domain); repeatable");
   cmd->add_flag("--json", args->json, "print one JSON object instead of text");
   return [args] {
     sphlab_cli::set_threads(args->threads);
     sph::BenchmarkOptions options;
+    options.base = sphlab_cli::load_case("", args->sets);
     options.particles = args->particles;
     options.steps = args->steps;
     options.warmup_steps = args->warmup;

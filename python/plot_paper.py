@@ -279,6 +279,9 @@ def write_measured_curves(rows, path, protocol):
         f.write(f"# studies: fig5 (K = 1.625, 6.5, 26; V0 = 0.025 .. 0.4) and fig7 (K = 0.5, 0.25, 0.125; V0 = 0.025)\n")
         f.write(f"# protocol: {protocol} ({label_protocol(protocol)}; see docs/paper/README.md)\n")
         f.write(f"# date: {datetime.date.today().isoformat()}; sphlab {version}; written by python/plot_paper.py\n")
+        if protocol != "paper":
+            f.write("# WARNING: a check against the paper's protocol (docs/paper/README.md) shows these quick-protocol\n")
+            f.write("# mu/mu0 values are too low below ratio ~3e-3 (1.43 vs 0.85 at 3.85e-4); trust only the Newtonian end\n")
         f.write("# excess_* = dissipation / (mu0 gamma_dot^2 L H) - 1; steady = 0 rows are not used for predictions\n")
         f.write("stiffness,v0,ratio,mu_ratio,mu_ratio_stderr,steady,excess_nominal,excess_total\n")
         for r in sorted(finished(rows), key=lambda r: (num(r, "fluid.stiffness"), num(r, "ratio"))):

@@ -3,8 +3,6 @@
 //   W(q) = sigma [1 - 3/2 q^2 + 3/4 q^3]  for 0 <= q < 1,   sigma/4 (2-q)^3  for 1 <= q < 2.
 #include <numbers>
 
-#include "sph/kernels/kernel_values.hpp"
-
 namespace sph {
 
 class CubicSplineKernel {
@@ -30,16 +28,6 @@ class CubicSplineKernel {
     if (q < 1.0) return sigma_ * inv_h_ * (-3.0 * q + 2.25 * q * q);
     if (q < 2.0) { const double b = 2.0 - q; return -0.75 * sigma_ * inv_h_ * b * b; }
     return 0.0;
-  }
-
-  /// W(r) and (1/r) dW/dr together from r and 1/r (r > 0), without a division.
-  [[nodiscard]] KernelValues W_and_F(double r, double inv_r) const {
-    const double q = r * inv_h_;
-    const double b = q < 2.0 ? 2.0 - q : 0.0;
-    const double inner_w = sigma_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
-    const double inner_f = sigma_ * inv_h_ * inv_h_ * (-3.0 + 2.25 * q);  // (-3q + 2.25 q^2)/(q h^2)
-    const double outer_w = 0.25 * sigma_ * b * b * b, outer_f = -0.75 * sigma_ * inv_h_ * b * b * inv_r;
-    return {q < 1.0 ? inner_w : outer_w, q < 1.0 ? inner_f : outer_f};
   }
 
   [[nodiscard]] double dW_dr_over_r(double r) const {

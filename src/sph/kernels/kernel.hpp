@@ -1,8 +1,7 @@
 #pragma once
 // One interface for all kernels: a kernel is a value with W(r), dW_dr(r), dW_dr_over_r(r),
-// W_and_F(r, 1/r) (both at once, for the pair loops), h() and support(), built from its support
-// radius (the cut-off). The choice is made once, when a case is loaded (std::variant), and the
-// hot loops are instantiated per kernel type.
+// h() and support(), built from its support radius (the cut-off). The choice is made once,
+// when a case is loaded (std::variant), and the hot loops are instantiated per kernel type.
 #include <concepts>
 #include <variant>
 
@@ -20,7 +19,6 @@ concept SmoothingKernel = requires(const K k, double r) {
   { k.dW_dr_over_r(r) } -> std::convertible_to<double>;
   { k.h() } -> std::convertible_to<double>;
   { k.support() } -> std::convertible_to<double>;
-  { k.W_and_F(r, r) } -> std::same_as<KernelValues>;  ///< (r, 1/r), r > 0: the pair loops' form
 };
 
 using AnyKernel = std::variant<QuinticKernel, CubicSplineKernel, WendlandC2Kernel>;

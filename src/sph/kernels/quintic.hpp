@@ -5,8 +5,6 @@
 // each bracket only where it is positive.
 #include <numbers>
 
-#include "sph/kernels/kernel_values.hpp"
-
 namespace sph {
 
 class QuinticKernel {
@@ -36,16 +34,6 @@ class QuinticKernel {
   /// (1/r) dW/dr, finite at r -> 0 because dW/dr vanishes linearly there. It is the factor
   /// shared by the pressure gradient (grad_i W = x_ij (1/r) dW/dr) and Morris' viscous term.
   [[nodiscard]] double dW_dr_over_r(double r) const { return r > 0.0 ? dW_dr(r) / r : d2W_dr2_at_0(); }
-
-  /// W(r) and (1/r) dW/dr together from r and 1/r (r > 0), the pair loops' form: the brackets'
-  /// powers are shared and there is no division. W is bit-identical to W(r).
-  [[nodiscard]] KernelValues W_and_F(double r, double inv_r) const {
-    const double q = r * inv_h_;
-    const double a = positive(3.0 - q), b = positive(2.0 - q), c = positive(1.0 - q);
-    const double a4 = pow4(a), b4 = pow4(b), c4 = pow4(c);
-    return {alpha_ * (a4 * a - 6.0 * (b4 * b) + 15.0 * (c4 * c)),
-            -5.0 * alpha_ * inv_h_ * (a4 - 6.0 * b4 + 15.0 * c4) * inv_r};
-  }
 
  private:
   static double positive(double v) { return v > 0.0 ? v : 0.0; }

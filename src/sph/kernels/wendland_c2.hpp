@@ -3,8 +3,6 @@
 //   W(q) = sigma (1 - q/2)^4 (2q + 1)  for 0 <= q < 2.
 #include <numbers>
 
-#include "sph/kernels/kernel_values.hpp"
-
 namespace sph {
 
 class WendlandC2Kernel {
@@ -31,13 +29,6 @@ class WendlandC2Kernel {
     if (q >= 2.0) return 0.0;
     const double b = 1.0 - 0.5 * q;
     return -5.0 * sigma_ * inv_h_ * q * b * b * b;
-  }
-
-  /// W(r) and (1/r) dW/dr together (r > 0; 1/r is not needed: F has no 1/r here).
-  [[nodiscard]] KernelValues W_and_F(double r, double /*inv_r*/) const {
-    const double q = r * inv_h_;
-    const double b = q < 2.0 ? 1.0 - 0.5 * q : 0.0, b3 = b * b * b;
-    return {sigma_ * b3 * b * (2.0 * q + 1.0), -5.0 * sigma_ * inv_h_ * inv_h_ * b3};
   }
 
   [[nodiscard]] double dW_dr_over_r(double r) const {

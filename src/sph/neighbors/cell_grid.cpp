@@ -6,7 +6,10 @@
 
 namespace sph {
 
-CellGrid::CellGrid(double x_min, double x_max, double H, double radius) : x_min_(x_min) {
+CellGrid::CellGrid(double x_min, double x_max, double H, double radius) { reset(x_min, x_max, H, radius); }
+
+void CellGrid::reset(double x_min, double x_max, double H, double radius) {
+  x_min_ = x_min;
   if (!(radius > 0.0) || !(H >= 2.0 * radius))
     throw std::invalid_argument("CellGrid: the periodic length must be at least 2 search radii");
   nx_ = std::max(1, static_cast<int>(std::floor((x_max - x_min) / radius)) + 1);

@@ -22,6 +22,9 @@ class CellGrid {
   /// Cells of side >= radius covering x in [x_min, x_max] and y in [0, H).
   /// Needs H >= 2 radius (below that the minimum image is ambiguous).
   CellGrid(double x_min, double x_max, double H, double radius);
+  CellGrid() = default;  ///< one cell; reset() before use
+  /// As the constructor, keeping the buffers (a rebuild allocates nothing once they have grown).
+  void reset(double x_min, double x_max, double H, double radius);
 
   [[nodiscard]] int nx() const { return nx_; }
   [[nodiscard]] int ny() const { return ny_; }
@@ -39,8 +42,8 @@ class CellGrid {
             std::span<std::int32_t> order, std::vector<std::int32_t>& start);
 
  private:
-  double x_min_, inv_cell_x_, inv_cell_y_;
-  int nx_, ny_;
+  double x_min_ = 0.0, inv_cell_x_ = 1.0, inv_cell_y_ = 1.0;
+  int nx_ = 1, ny_ = 1;
   std::vector<std::int32_t> cell_, fill_;
 };
 

@@ -14,7 +14,7 @@ namespace sph {
 struct VerletList::FullView {
   std::mutex mutex;
   std::atomic<long> built_for{-1};  ///< the builds() count these lists belong to
-  std::vector<std::int64_t> offsets;
+  std::vector<std::int64_t> offsets, fill;
   std::vector<std::int32_t> indices;
 };
 
@@ -30,15 +30,23 @@ VerletList& VerletList::operator=(VerletList&&) noexcept = default;
 
 void VerletList::rebuild(Particles& particles) {
   const auto [x_min, x_max] = std::minmax_element(particles.x.begin(), particles.x.end());
-  CellGrid grid(particles.size() ? *x_min : 0.0, particles.size() ? *x_max : 0.0, periodic_.length, radius_);
-  sort_by_cell(particles, grid);
-  build_lists(particles, grid);
+  grid_.reset(particles.size() ? *x_min : 0.0, particles.size() ? *x_max : 0.0, periodic_.length, radius_);
+  sort_by_cell(particles, grid_);
+  build_lists(particles, grid_);
   x_built_ = particles.x;
   y_built_ = particles.y;
   representative_ = {-1, -1, -1};
-  for (std::size_t j = particles.size(); j-- > particles.n_fluid;)
-    representative_[static_cast<std::size_t>(particles.kind[j])] = static_cast<std::int32_t>(j);
+  wall_x_min_.fill(std::numeric_limits<double>::infinity());
+  wall_x_max_.fill(-std::numeric_limits<double>::infinity());
+  for (std::size_t j = particles.size(); j-- > particles.n_fluid;) {
+    const auto g = static_cast<std::size_t>(particles.kind[j]);
+    representative_[g] = static_cast<std::int32_t>(j);
+    wall_x_min_[g] = std::min(wall_x_min_[g], particles.x[j]);
+    wall_x_max_[g] = std::max(wall_x_max_[g], particles.x[j]);
+  }
   row_checks_.resize(rows_.size());
+  fit_ = {};
+  checks_ = 0;
   ++builds_;
 }
 
@@ -62,7 +70,6 @@ void VerletList::sort_by_cell(Particles& particles, CellGrid& grid) {
 
 void VerletList::build_lists(const Particles& particles, const CellGrid& grid) {
   const std::size_t n = particles.size(), nf = particles.n_fluid;
-  n_fluid_ = nf;
   const double radius2 = radius_ * radius_;
   const double* x = particles.x.data();
   const double* y = particles.y.data();
@@ -70,56 +77,95 @@ void VerletList::build_lists(const Particles& particles, const CellGrid& grid) {
   const std::size_t n_centres = n_centres_;
   const int ny = grid.ny();
 
-  // Hands every j owned by i (see the header) to emit, fluid neighbours first, each part in
-  // increasing j.
-  auto for_each_owned = [&](std::size_t i, auto&& emit) {
+  struct Range {
+    std::size_t begin, end;
+  };
+  // The candidates of owner i (see the header) as up to four index ranges, fluid ones first,
+  // each part in increasing index order: the cells around i's column in its row (only j > i)
+  // and in the next row are consecutive (cell_grid.hpp).
+  auto candidates = [&](std::size_t i, std::array<Range, 4>& out) {
     const int cell = grid.cell_of(x[i], y[i]);
     const int row = grid.row_of_cell(cell), column = grid.column_of_cell(cell);
     const int c0 = std::max(column - 1, 0), c1 = std::min(column + 1, grid.nx() - 1);
     const int next = (row + 1) % ny;
     // Rows in increasing index order: the next row comes first only across the periodic seam.
     std::array<int, 2> rows{row, next};
-    int n_rows = ny > 1 ? 2 : 1;
+    const int n_rows = ny > 1 ? 2 : 1;
     if (n_rows == 2 && next < row) rows = {next, row};
-    for (const auto* starts : {&fluid_cells_, &boundary_cells_}) {
-      const std::size_t base = starts == &fluid_cells_ ? 0 : nf;
-      for (int k = 0; k < n_rows; ++k) {
-        const int r = rows[static_cast<std::size_t>(k)];
-        std::size_t a = base + static_cast<std::size_t>((*starts)[static_cast<std::size_t>(grid.cell_index(c0, r))]);
-        std::size_t b = base + static_cast<std::size_t>((*starts)[static_cast<std::size_t>(grid.cell_index(c1, r)) + 1]);
-        if (r == row) a = std::max(a, i + 1);     // within a row, the lower index owns the pair
-        if (i >= n_centres) b = std::min(b, n_centres);  // no pairs among non-centres
-        const double xi = x[i], yi = y[i];
-        for (std::size_t j = a; j < b; ++j) {
-          const double dx = xi - x[j];
-          const double dy = periodic.minimum_image(yi - y[j]);
-          if (dx * dx + dy * dy < radius2) emit(j);
+    std::size_t m = 0;
+    for (int part = 0; part < 2; ++part) {
+      const std::vector<std::int32_t>& starts = part == 0 ? fluid_cells_ : boundary_cells_;
+      const std::size_t base = part == 0 ? 0 : nf;
+      for (int k = 0; k < 2; ++k) {
+        if (k >= n_rows) {
+          out[m++] = {0, 0};
+          continue;
         }
+        const int r = rows[static_cast<std::size_t>(k)];
+        std::size_t a = base + static_cast<std::size_t>(starts[static_cast<std::size_t>(grid.cell_index(c0, r))]);
+        std::size_t b = base + static_cast<std::size_t>(starts[static_cast<std::size_t>(grid.cell_index(c1, r)) + 1]);
+        if (r == row) a = std::max(a, i + 1);            // within a row, the lower index owns the pair
+        if (i >= n_centres) b = std::min(b, n_centres);  // no pairs among non-centres
+        out[m++] = {a, std::max(a, b)};
       }
     }
   };
 
+  // Two passes over the candidates: count (vectorised), then write the lists in place with a
+  // branch-free compaction. The lists depend on the particles only, not on the threads.
   fluid_count_.resize(n);
   offsets_.resize(n + 1);
   offsets_[0] = 0;
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::int32_t fluid = 0, all = 0;
-    for_each_owned(i, [&](std::size_t j) {
-      fluid += j < nf;
-      ++all;
-    });
-    fluid_count_[i] = fluid;
-    offsets_[i + 1] = all;
+#pragma omp parallel
+  {
+    std::array<Range, 4> ranges;
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      candidates(i, ranges);
+      const double xi = x[i], yi = y[i];
+      std::int64_t count = 0, fluid = 0;
+      for (std::size_t k = 0; k < ranges.size(); ++k) {
+        std::int64_t in_range = 0;
+#pragma omp simd reduction(+ : in_range)
+        for (std::size_t j = ranges[k].begin; j < ranges[k].end; ++j) {
+          const double dx = xi - x[j];
+          const double dy = periodic.minimum_image(yi - y[j]);
+          in_range += dx * dx + dy * dy < radius2;
+        }
+        count += in_range;
+        if (k == 1) fluid = count;
+      }
+      fluid_count_[i] = static_cast<std::int32_t>(fluid);
+      offsets_[i + 1] = count;
+    }
+#pragma omp single
+    {
+      for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
+      indices_.resize(static_cast<std::size_t>(offsets_[n]) + kEntryPadding);
+    }
+    // The compaction stores every candidate and advances only past the accepted ones, so it
+    // writes one place beyond the list: into this thread's buffer, copied into place after.
+    thread_local std::vector<std::int32_t> buffer;
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      candidates(i, ranges);
+      std::size_t room = 1;
+      for (const Range& range : ranges) room += range.end - range.begin;
+      if (buffer.size() < room) buffer.resize(2 * room);
+      const double xi = x[i], yi = y[i];
+      std::int32_t* out = buffer.data();
+      std::size_t count = 0;
+      for (const Range& range : ranges)
+        for (std::size_t j = range.begin; j < range.end; ++j) {
+          const double dx = xi - x[j];
+          const double dy = periodic.minimum_image(yi - y[j]);
+          out[count] = static_cast<std::int32_t>(j);  // a rejected j is overwritten by the next
+          count += dx * dx + dy * dy < radius2;
+        }
+      std::copy(out, out + count, indices_.begin() + offsets_[i]);
+    }
   }
-  for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
-  indices_.resize(static_cast<std::size_t>(offsets_[n]) + kEntryPadding);
   std::fill(indices_.end() - static_cast<std::ptrdiff_t>(kEntryPadding), indices_.end(), 0);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::int32_t* out = indices_.data() + offsets_[i];
-    for_each_owned(i, [&](std::size_t j) { *out++ = static_cast<std::int32_t>(j); });
-  }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -134,24 +180,36 @@ double VerletList::displacement_bound_in_team(const Particles& particles) const 
   const double* yb = y_built_.data();
   const PeriodicY periodic = periodic_;
   const std::size_t n_rows = rows_.size();
+  const double rc = cutoff_;
 
   // Each wall's displacement, from one of its particles.
   std::array<double, 3> sx{}, sy{};
+  std::array<bool, 3> wall{};
   for (std::size_t g = 0; g < 3; ++g)
     if (const std::int32_t k = representative_[g]; k >= 0) {
+      wall[g] = true;
       sx[g] = x[k] - xb[k];
       sy[g] = periodic.minimum_image(y[k] - yb[k]);
     }
+  // The field u of the bound: the last check's fit, scaled by the time since the build (the
+  // displacements of a steady flow grow linearly). Any u gives a valid bound.
+  const long k = checks_ + 1;
+  const double scale = k > 1 ? static_cast<double>(k) / static_cast<double>(k - 1) : 0.0;
+  const double u0x = scale * fit_.u0x, u0y = scale * fit_.u0y, gx = scale * fit_.gx, gy = scale * fit_.gy;
+  // A fluid particle can interact with wall g now only if it is within r_c of the wall's
+  // current x extent, which lies within skin of the extent at the build (checked below).
+  const double reach = rc + skin_;
+  const std::array<double, 3> lo{wall_x_min_[0] - reach, wall_x_min_[1] - reach, wall_x_min_[2] - reach};
+  const std::array<double, 3> hi{wall_x_max_[0] + reach, wall_x_max_[1] + reach, wall_x_max_[2] + reach};
 
-  // Pass 1: sums for the least-squares fit d = u0 + G x over fluid particles; rigidity and
-  // x extent of each wall.
+  // One pass: per row, the sums of the next fit (in index order, so the fit is the same for
+  // any thread count), and the maxima of this check (order-free, vectorised).
 #pragma omp for schedule(static)
   for (std::size_t r = 0; r < n_rows; ++r) {
     RowCheck c;
-    bool finite = true;
-    for (std::size_t i = rows_[r].fluid_begin; i < rows_[r].fluid_end; ++i) {
+    const std::size_t f0 = rows_[r].fluid_begin, f1 = rows_[r].fluid_end;
+    for (std::size_t i = f0; i < f1; ++i) {
       const double dx = x[i] - xb[i], dy = periodic.minimum_image(y[i] - yb[i]);
-      finite &= (std::abs(dx) <= big) & (std::abs(dy) <= big);
       c.n += 1.0;
       c.sx += x[i];
       c.sxx += x[i] * x[i];
@@ -160,102 +218,88 @@ double VerletList::displacement_bound_in_team(const Particles& particles) const 
       c.sxdx += x[i] * dx;
       c.sxdy += x[i] * dy;
     }
-    c.x_min.fill(inf);
-    c.x_max.fill(-inf);
-    for (std::size_t j = rows_[r].boundary_begin; j < rows_[r].boundary_end; ++j) {
-      const auto g = static_cast<std::size_t>(particles.kind[j]);
-      const double ex = x[j] - xb[j] - sx[g], ey = periodic.minimum_image(y[j] - yb[j]) - sy[g];
-      finite &= (std::abs(ex) <= big) & (std::abs(ey) <= big);
-      c.rigid2[g] = std::max(c.rigid2[g], ex * ex + ey * ey);
-      c.x_min[g] = std::min(c.x_min[g], x[j]);
-      c.x_max[g] = std::max(c.x_max[g], x[j]);
-    }
-    c.finite = finite;
-    row_checks_[r] = c;
-  }
-  // (implicit barrier) Every thread combines the rows in the same order.
-  double n = 0, s_x = 0, s_xx = 0, s_dx = 0, s_dy = 0, s_xdx = 0, s_xdy = 0;
-  std::array<double, 3> rigid2{}, x_min, x_max;
-  x_min.fill(inf);
-  x_max.fill(-inf);
-  bool finite = true;
-  for (std::size_t r = 0; r < n_rows; ++r) {
-    const RowCheck& c = row_checks_[r];
-    n += c.n;
-    s_x += c.sx;
-    s_xx += c.sxx;
-    s_dx += c.sdx;
-    s_dy += c.sdy;
-    s_xdx += c.sxdx;
-    s_xdy += c.sxdy;
-    finite = finite && c.finite;
-    for (std::size_t g = 0; g < 3; ++g) {
-      rigid2[g] = std::max(rigid2[g], c.rigid2[g]);
-      x_min[g] = std::min(x_min[g], c.x_min[g]);
-      x_max[g] = std::max(x_max[g], c.x_max[g]);
-    }
-  }
-  // Any u0, G gives a valid bound; the fit only makes it tight.
-  double gx = 0.0, gy = 0.0, u0x = 0.0, u0y = 0.0;
-  if (n > 0.0) {
-    const double var = n * s_xx - s_x * s_x;
-    if (var > 0.0) {
-      gx = (n * s_xdx - s_x * s_dx) / var;
-      gy = (n * s_xdy - s_x * s_dy) / var;
-    }
-    if (!std::isfinite(gx) || !std::isfinite(gy)) gx = gy = 0.0;
-    u0x = (s_dx - gx * s_x) / n;
-    u0y = (s_dy - gy * s_x) / n;
-    if (!std::isfinite(u0x) || !std::isfinite(u0y)) u0x = u0y = 0.0;
-  }
-  const double rc = cutoff_;
-  std::array<bool, 3> wall{};
-  for (std::size_t g = 0; g < 3; ++g) wall[g] = representative_[g] >= 0;
-
-  // Pass 2: residuals of the fluid particles (it writes other fields than the combination
-  // above reads, so no barrier is needed in between).
-#pragma omp for schedule(static)
-  for (std::size_t r = 0; r < n_rows; ++r) {
-    double plain2 = 0.0, fit2 = 0.0;
-    std::array<double, 3> to_wall2{};
-    for (std::size_t i = rows_[r].fluid_begin; i < rows_[r].fluid_end; ++i) {
+    double plain2 = 0.0, fit2 = 0.0, near0 = 0.0, near1 = 0.0, near2 = 0.0;
+    int finite = 1;
+#pragma omp simd reduction(max : plain2, fit2, near0, near1, near2) reduction(& : finite)
+    for (std::size_t i = f0; i < f1; ++i) {
       const double dx = x[i] - xb[i], dy = periodic.minimum_image(y[i] - yb[i]);
+      finite &= static_cast<int>((std::abs(dx) <= big) & (std::abs(dy) <= big));
       plain2 = std::max(plain2, dx * dx + dy * dy);
       const double fx = dx - u0x - gx * x[i], fy = dy - u0y - gy * x[i];
       fit2 = std::max(fit2, fx * fx + fy * fy);
-      for (std::size_t g = 0; g < 3; ++g) {
-        // Only a fluid particle within r_c in x of a wall can interact with it now.
-        const double gap = std::max(x_min[g] - x[i], x[i] - x_max[g]);
-        const double wx = dx - sx[g], wy = dy - sy[g];
-        if (wall[g] && gap < rc) to_wall2[g] = std::max(to_wall2[g], wx * wx + wy * wy);
-      }
+      const double w0x = dx - sx[0], w0y = dy - sy[0], w1x = dx - sx[1], w1y = dy - sy[1];
+      const double w2x = dx - sx[2], w2y = dy - sy[2];
+      near0 = std::max(near0, (x[i] > lo[0]) & (x[i] < hi[0]) ? w0x * w0x + w0y * w0y : 0.0);
+      near1 = std::max(near1, (x[i] > lo[1]) & (x[i] < hi[1]) ? w1x * w1x + w1y * w1y : 0.0);
+      near2 = std::max(near2, (x[i] > lo[2]) & (x[i] < hi[2]) ? w2x * w2x + w2y * w2y : 0.0);
     }
-    row_checks_[r].plain2 = plain2;
-    row_checks_[r].fit2 = fit2;
-    row_checks_[r].to_wall2 = to_wall2;
+    c.plain2 = plain2;
+    c.fit2 = fit2;
+    c.to_wall2 = {near0, near1, near2};
+    for (std::size_t j = rows_[r].boundary_begin; j < rows_[r].boundary_end; ++j) {
+      const auto g = static_cast<std::size_t>(particles.kind[j]);
+      const double ddx = x[j] - xb[j];
+      const double ex = ddx - sx[g], ey = periodic.minimum_image(y[j] - yb[j]) - sy[g];
+      finite &= static_cast<int>((std::abs(ex) <= big) & (std::abs(ey) <= big));
+      c.rigid2[g] = std::max(c.rigid2[g], ex * ex + ey * ey);
+      c.shift_x[g] = std::max(c.shift_x[g], std::abs(ddx));
+    }
+    c.finite = finite != 0;
+    row_checks_[r] = c;
   }
-  double plain2 = 0.0, fit2 = 0.0;
-  std::array<double, 3> to_wall2{};
+  // (implicit barrier) Every thread combines the rows in the same order.
+  RowCheck all;
   for (std::size_t r = 0; r < n_rows; ++r) {
-    plain2 = std::max(plain2, row_checks_[r].plain2);
-    fit2 = std::max(fit2, row_checks_[r].fit2);
-    for (std::size_t g = 0; g < 3; ++g) to_wall2[g] = std::max(to_wall2[g], row_checks_[r].to_wall2[g]);
+    const RowCheck& c = row_checks_[r];
+    all.n += c.n;
+    all.sx += c.sx;
+    all.sxx += c.sxx;
+    all.sdx += c.sdx;
+    all.sdy += c.sdy;
+    all.sxdx += c.sxdx;
+    all.sxdy += c.sxdy;
+    all.plain2 = std::max(all.plain2, c.plain2);
+    all.fit2 = std::max(all.fit2, c.fit2);
+    for (std::size_t g = 0; g < 3; ++g) {
+      all.to_wall2[g] = std::max(all.to_wall2[g], c.to_wall2[g]);
+      all.rigid2[g] = std::max(all.rigid2[g], c.rigid2[g]);
+      all.shift_x[g] = std::max(all.shift_x[g], c.shift_x[g]);
+    }
+    all.finite = all.finite && c.finite;
   }
-  // No thread may start the next check (overwriting row_checks_) before all have read them.
-#pragma omp barrier
-  if (!finite) return inf;
+  // The next check overwrites row_checks_ and reads fit_: a caller calling again within one
+  // parallel region must put a barrier in between (a step has several).
+#pragma omp master
+  {
+    // The least-squares fit d = u0 + G x for the next check.
+    Fit next;
+    const double var = all.n * all.sxx - all.sx * all.sx;
+    if (all.n > 0.0 && var > 0.0) {
+      next.gx = (all.n * all.sxdx - all.sx * all.sdx) / var;
+      next.gy = (all.n * all.sxdy - all.sx * all.sdy) / var;
+      next.u0x = (all.sdx - next.gx * all.sx) / all.n;
+      next.u0y = (all.sdy - next.gy * all.sx) / all.n;
+    }
+    if (!(std::isfinite(next.gx) && std::isfinite(next.gy) && std::isfinite(next.u0x) && std::isfinite(next.u0y)))
+      next = {};
+    fit_ = next;
+    checks_ = k;
+  }
+  if (!all.finite) return inf;
 
   // Fluid-fluid pairs: the better of the plain and the fitted bound.
-  double bound = std::min(2.0 * std::sqrt(plain2), 2.0 * std::sqrt(fit2) + std::hypot(gx, gy) * rc);
+  double bound = std::min(2.0 * std::sqrt(all.plain2), 2.0 * std::sqrt(all.fit2) + std::hypot(gx, gy) * rc);
   for (std::size_t g = 0; g < 3; ++g) {
     if (!wall[g]) continue;
-    const double e = std::sqrt(rigid2[g]);
-    bound = std::max(bound, std::sqrt(to_wall2[g]) + e);  // fluid with wall g
-    bound = std::max(bound, 2.0 * e);                       // within wall g
-    for (std::size_t h = g + 1; h < 3; ++h) {               // wall g with wall h, if close
+    if (!(all.shift_x[g] <= skin_)) return inf;  // the wall moved in x: the near-wall test above fails
+    const double e = std::sqrt(all.rigid2[g]);
+    bound = std::max(bound, std::sqrt(all.to_wall2[g]) + e);  // fluid with wall g
+    bound = std::max(bound, 2.0 * e);                           // within wall g
+    for (std::size_t h = g + 1; h < 3; ++h) {                   // wall g with wall h, if close
       if (!wall[h]) continue;
-      const double gap = std::max(x_min[h] - x_max[g], x_min[g] - x_max[h]);
-      if (gap < rc) bound = std::max(bound, std::hypot(sx[g] - sx[h], sy[g] - sy[h]) + e + std::sqrt(rigid2[h]));
+      const double gap = std::max(wall_x_min_[h] - wall_x_max_[g], wall_x_min_[g] - wall_x_max_[h]);
+      if (gap < rc + 2.0 * skin_)
+        bound = std::max(bound, std::hypot(sx[g] - sx[h], sy[g] - sy[h]) + e + std::sqrt(all.rigid2[h]));
     }
   }
   return bound;
@@ -297,7 +341,8 @@ void VerletList::build_full_view() const {
     }
   for (std::size_t i = 0; i < nc; ++i) f.offsets[i + 1] += f.offsets[i];
   f.indices.resize(static_cast<std::size_t>(f.offsets[nc]));
-  std::vector<std::int64_t> fill(f.offsets.begin(), f.offsets.end() - 1);
+  std::vector<std::int64_t>& fill = f.fill;
+  fill.assign(f.offsets.begin(), f.offsets.end() - 1);
   for (std::size_t i = 0; i < n_owners; ++i)
     for (std::size_t k = begin(i); k < end(i); ++k) {
       const auto j = static_cast<std::size_t>(indices_[k]);

@@ -26,9 +26,13 @@
 // r_c (a shear flow moves neighbours together, so fitting u to the displacements gives a bound
 // far below 2 max |d|); boundary particles of one wall move rigidly, so their pairs with each
 // other never change and a fluid particle's pairs with a wall change by |d_i - d_wall|; and a
-// fluid particle farther than r_c in x from a wall cannot interact with it. The lists are
-// rebuilt when the bound exceeds the skin, so filtering r < r_c in the pair loops gives
-// exactly the pairs of a rebuild every step. A non-finite position gives an infinite bound.
+// fluid particle farther than r_c in x from a wall cannot interact with it. u is the least-
+// squares fit of the previous check, scaled by the time since the build (any u is valid; a
+// good one makes the bound tight: in steady Couette flow the lists last 10-20 times longer than
+// with the classic max |d| < skin/2). The lists are rebuilt when the bound exceeds the skin,
+// so filtering r < r_c in the pair loops gives exactly the pairs of a rebuild every step. A
+// non-finite position gives an infinite bound. All of it is computed in a fixed order, so the
+// decision, too, is the same for any thread count.
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -37,6 +41,7 @@
 
 #include "sph/core/periodic.hpp"
 #include "sph/neighbors/cell_grid.hpp"
+#include "sph/neighbors/huge_page_allocator.hpp"
 #include "sph/particles/particles.hpp"
 
 namespace sph {
@@ -55,7 +60,7 @@ class VerletList {
   /// now be within the cut-off (see above); +inf if a position is not finite.
   [[nodiscard]] double displacement_bound(const Particles& particles) const;
   /// As displacement_bound, called by every thread of an enclosing parallel region (each gets
-  /// the same value). Allocates nothing.
+  /// the same value). Allocates nothing. Two calls in one region need a barrier in between.
   [[nodiscard]] double displacement_bound_in_team(const Particles& particles) const;
   /// True before the first build, when the particle count changed, or when the bound exceeds
   /// the skin (or is not finite).
@@ -97,10 +102,14 @@ class VerletList {
   /// Per-row partial results of the displacement check, combined in row order.
   struct RowCheck {
     double n = 0, sx = 0, sxx = 0, sdx = 0, sdy = 0, sxdx = 0, sxdy = 0;  ///< fit sums (fluid)
-    std::array<double, 3> rigid2{}, x_min{}, x_max{};  ///< per ParticleKind (boundary)
-    double plain2 = 0, fit2 = 0;                       ///< fluid residuals, squared
-    std::array<double, 3> to_wall2{};                  ///< fluid vs each wall, squared
+    double plain2 = 0, fit2 = 0;                 ///< fluid: max |d|^2, max |d - u(x)|^2
+    std::array<double, 3> to_wall2{};            ///< fluid near wall g: max |d - d_g|^2
+    std::array<double, 3> rigid2{}, shift_x{};   ///< wall g: max |d_j - d_g|^2, max |x_j - x_j(build)|
     bool finite = true;
+  };
+  /// The linear displacement field u(x) = u0 + G x of the bound (any one is valid).
+  struct Fit {
+    double u0x = 0, u0y = 0, gx = 0, gy = 0;
   };
   struct FullView;
 
@@ -111,14 +120,18 @@ class VerletList {
   double cutoff_, skin_, radius_;
   PeriodicY periodic_;
   std::size_t n_centres_;
-  std::size_t n_fluid_ = 0;
   long builds_ = 0;
   std::vector<Row> rows_;
   std::vector<std::int64_t> offsets_{0};
-  std::vector<std::int32_t> fluid_count_, indices_, order_, fluid_cells_, boundary_cells_;
+  std::vector<std::int32_t> fluid_count_, order_, fluid_cells_, boundary_cells_;
+  std::vector<std::int32_t, HugePageAllocator<std::int32_t>> indices_;
   std::vector<double> x_built_, y_built_;
+  CellGrid grid_;                                    ///< kept so that a rebuild reuses its buffers
   std::array<std::int32_t, 3> representative_{-1, -1, -1};  ///< one particle per wall kind
+  std::array<double, 3> wall_x_min_{}, wall_x_max_{};         ///< x extent of each wall at the build
   mutable std::vector<RowCheck> row_checks_;
+  mutable Fit fit_;          ///< fitted at the last check, extrapolated for the next
+  mutable long checks_ = 0;  ///< checks since the build
   std::unique_ptr<FullView> full_;
 };
 

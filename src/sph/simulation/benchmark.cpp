@@ -3,6 +3,9 @@
 #include <omp.h>
 #include <sys/resource.h>
 #include <time.h>
+#include <unistd.h>
+
+#include <cstdio>
 
 #include <algorithm>
 #include <chrono>
@@ -23,6 +26,16 @@ double process_cpu_seconds() {
   timespec t{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+/// Resident memory now (/proc/self/statm), without the peaks of setting up.
+std::int64_t current_rss_bytes() {
+  std::FILE* f = std::fopen("/proc/self/statm", "r");
+  if (!f) return 0;
+  long pages = 0, resident = 0;
+  const int read = std::fscanf(f, "%ld %ld", &pages, &resident);
+  std::fclose(f);
+  return read == 2 ? static_cast<std::int64_t>(resident) * sysconf(_SC_PAGESIZE) : 0;
 }
 
 std::int64_t peak_rss_bytes() {
@@ -54,8 +67,11 @@ double median(std::vector<double> v) {
 
 }  // namespace
 
-CaseConfig benchmark_case(std::size_t particles) {
-  CaseConfig c;
+CaseConfig benchmark_case(std::size_t particles, const CaseConfig& base) {
+  CaseConfig c = base;
+  c.domain.width = CaseConfig{}.domain.width;
+  c.domain.length = CaseConfig{}.domain.length;
+  c.domain.spacing = c.domain.reference_spacing;
   // The finest of the paper's resolutions whose H = 6 channel holds at most N particles.
   for (const double a : {0.2, 0.15, 0.12}) {
     CaseConfig t = c;
@@ -70,6 +86,10 @@ CaseConfig benchmark_case(std::size_t particles) {
   const auto min_rows = static_cast<std::size_t>(std::ceil(4.0 * radius / c.domain.spacing)) + 1;
   const std::size_t rows = std::max(min_rows, (particles + columns / 2) / columns);
   c.domain.length = static_cast<double>(rows) * c.domain.spacing;
+  // The viscous limit 0.125 h^2/nu scales with the spacing squared: keep the paper's ratio of
+  // dt to it (1.44 at the 760 case's dt = 0.02).
+  const double refine = c.domain.spacing / c.domain.reference_spacing;
+  c.time.dt *= refine * refine;
   validate_case(c, fmt::format("sphlab bench --particles {}", particles));
   return c;
 }
@@ -77,14 +97,11 @@ CaseConfig benchmark_case(std::size_t particles) {
 BenchmarkResult run_benchmark(const BenchmarkOptions& options) {
   if (options.repeats < 1) throw InputError(fmt::format("error: --repeats {}: must be at least 1", options.repeats));
   if (options.steps < 0) throw InputError(fmt::format("error: --steps {}: must be positive", options.steps));
-  const CaseConfig config = benchmark_case(options.particles);
+  const CaseConfig config = benchmark_case(options.particles, options.base);
   Simulation sim(config);
   if (options.steady_start) {
-    Particles p = sim.particles();
-    const double v_left = config.walls.left_velocity, v_right = config.walls.right_velocity;
-    for (std::size_t i = 0; i < p.n_fluid; ++i)
-      p.vy[i] = v_left + (v_right - v_left) * p.x[i] / config.domain.width;
-    sim.restore(std::move(p), 0);
+    const double v_left = config.walls.left_velocity, v_right = config.walls.right_velocity, L = config.domain.width;
+    sim.set_fluid_velocity([&](double x, double) { return Vec2{0.0, v_left + (v_right - v_left) * x / L}; });
   }
   for (long s = 0; s < options.warmup_steps; ++s) sim.step();
 
@@ -128,6 +145,7 @@ BenchmarkResult run_benchmark(const BenchmarkOptions& options) {
                               r.stage_seconds[static_cast<std::size_t>(Stage::forces)];
   r.ns_per_neighbour = 1e9 * pair_seconds / (static_cast<double>(r.steps) * n * r.neighbours_per_particle);
   r.peak_rss_bytes = peak_rss_bytes();
+  r.rss_bytes = current_rss_bytes();
   return r;
 }
 
@@ -150,6 +168,7 @@ nlohmann::json to_json(const BenchmarkResult& r) {
           {"list_entries_per_particle", r.list_entries_per_particle},
           {"ns_per_neighbour", r.ns_per_neighbour},
           {"peak_rss_bytes", r.peak_rss_bytes},
+          {"rss_bytes", r.rss_bytes},
           {"bytes_per_particle", static_cast<double>(r.peak_rss_bytes) / static_cast<double>(r.particles)},
           {"stage_seconds", stages}};
 }
@@ -164,8 +183,10 @@ std::string format_benchmark(const BenchmarkResult& r) {
   s += fmt::format("  {:.1f} neighbours per particle within r_c, {:.1f} list entries per particle\n",
                    r.neighbours_per_particle, r.list_entries_per_particle);
   s += fmt::format("  {:.2f} ns per neighbour interaction (density and force passes)\n", r.ns_per_neighbour);
-  s += fmt::format("  peak memory {:.1f} MB ({:.0f} bytes per particle)\n", 1e-6 * static_cast<double>(r.peak_rss_bytes),
-                   static_cast<double>(r.peak_rss_bytes) / static_cast<double>(r.particles));
+  s += fmt::format("  peak memory {:.1f} MB ({:.0f} bytes per particle; {:.1f} MB at the end)\n",
+                   1e-6 * static_cast<double>(r.peak_rss_bytes),
+                   static_cast<double>(r.peak_rss_bytes) / static_cast<double>(r.particles),
+                   1e-6 * static_cast<double>(r.rss_bytes));
   s += "  stages:";
   for (std::size_t k = 0; k < r.stage_seconds.size(); ++k)
     s += fmt::format(" {} {:.3g} s", stage_names[k], r.stage_seconds[k]);

@@ -7,7 +7,8 @@
 // the paper's spacings (0.3, 0.2, 0.15, 0.12: 760, 1710, 3080, 4800 particles at H = 6) whose
 // H = 6 count does not exceed N, and lengthens the periodic direction H (in whole lattice
 // rows) until about N fluid particles fit. Per particle the work is then that of the paper's
-// case at that resolution: the same neighbours, the same walls (L = 10).
+// case at that resolution: the same neighbours, the same walls (L = 10). The time step shrinks
+// with the viscous limit (dt ~ h^2: 0.02 (a/0.3)^2), as a stable run at that resolution needs.
 //
 // The start. From rest, the first hundreds of steps are the start-up transient; a long run is
 // steady. By default the fluid starts on the steady linear profile v_y = V0 x / L, so that the
@@ -24,6 +25,7 @@
 namespace sph {
 
 struct BenchmarkOptions {
+  CaseConfig base;              ///< physics and numerics (e.g. neighbors.skin); the default case
   std::size_t particles = 760;  ///< wanted number of fluid particles
   long steps = 0;               ///< timed steps; 0: about 2e7 particle-steps, at least 200
   long warmup_steps = 20;       ///< untimed steps first
@@ -44,11 +46,13 @@ struct BenchmarkResult {
   double list_entries_per_particle = 0.0;  ///< half-list entries (pairs within r_c + skin) per fluid particle
   double ns_per_neighbour = 0.0;  ///< density + force stage time per fluid particle-neighbour
   std::array<double, static_cast<std::size_t>(Stage::count)> stage_seconds{};
-  std::int64_t peak_rss_bytes = 0;  ///< getrusage ru_maxrss of the process
+  std::int64_t peak_rss_bytes = 0;  ///< getrusage ru_maxrss of the process (per particle: the target)
+  std::int64_t rss_bytes = 0;       ///< resident memory at the end
 };
 
-/// The benchmark's case for about `particles` fluid particles (see above).
-CaseConfig benchmark_case(std::size_t particles);
+/// The benchmark's case for about `particles` fluid particles (see above): `base` with its
+/// domain.spacing, domain.length and time.dt replaced.
+CaseConfig benchmark_case(std::size_t particles, const CaseConfig& base = CaseConfig{});
 
 /// Builds the case, runs the warm-up and the timed steps, measures.
 BenchmarkResult run_benchmark(const BenchmarkOptions& options);

@@ -1,10 +1,13 @@
 #pragma once
 // Everything one fluid-particle pair interaction needs, resolved once per step, and the
 // interaction itself: eq. (5) between fluid particles, with eq. (8) when j is a boundary
-// particle. Used by the hot force loop and by the observers, so both see the same physics.
+// particle (PairTerms, used by the observers), and the same formulas as the vectorised loops
+// of the step over half lists (namespace pair_loops, used by Simulation). The two are kept
+// side by side and checked against each other (tests/unit/test_determinism.cpp).
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <span>
 
 #include "sph/boundary/fictitious_velocity.hpp"
@@ -76,5 +79,216 @@ struct PairTerms {
     }
   }
 };
+
+namespace pair_loops {
+
+// ---- the step's pair loops over one owner's half list (verlet_list.hpp) ---------------------
+// Each walks a list in chunks of kLanes entries; the inner loop over the lanes is what the
+// compiler vectorises (#pragma omp simd, gathers and masked scatters): the j of one list are
+// distinct, so the updates of particle j do not conflict within a chunk. Lanes past the end of
+// the list read valid indices (VerletList::kEntryPadding) and change nothing. Lane l sums
+// entries l, l + kLanes, ...; the lanes are added in a fixed tree: each sum has one order,
+// set by the list alone (not by the thread count, nor by memory alignment), and no scalar
+// remainder loop is needed.
+
+inline constexpr std::size_t kLanes = 8;
+
+inline double lane_sum(const double (&v)[kLanes]) {
+  return ((v[0] + v[1]) + (v[2] + v[3])) + ((v[4] + v[5]) + (v[6] + v[7]));
+}
+
+/// Eq. (4) for the pairs [kb, ke) of an owner at (xi, yi): returns sum_j W_ij, adds W_ij to
+/// rho_sum[j] for the pairs before scatter_end, stores F_ij = (1/r) dW/dr (0 beyond r_c) for
+/// the force pass.
+template <class Kernel>
+[[gnu::always_inline]] inline double density_pairs(const Kernel kernel, const PeriodicY periodic, const double rc2, const double xi,
+                     const double yi, const double* __restrict x, const double* __restrict y,
+                     double* __restrict rho_sum, double* __restrict pair_f, const std::int32_t* __restrict j_of,
+                     const std::size_t kb, const std::size_t scatter_end, const std::size_t ke) {
+  double lane[kLanes] = {};
+  for (std::size_t k0 = kb; k0 < ke; k0 += kLanes) {
+#pragma omp simd
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      const std::size_t k = k0 + l;
+      const std::int32_t j = j_of[k];
+      const double dx = xi - x[j];
+      const double dy = periodic.minimum_image(yi - y[j]);
+      const double r2 = dx * dx + dy * dy;
+      const bool listed = k < ke, inside = listed && r2 < rc2;
+      const double r = std::sqrt(r2);
+      // W and (1/r) dW/dr share q and the brackets' powers once inlined; the IEEE square root
+      // and division cost less here than the gathers around them (docs/performance.md).
+      const double w = inside ? kernel.W(r) : 0.0;
+      const double f = inside ? kernel.dW_dr_over_r(r) : 0.0;
+      if (listed) pair_f[k] = f;
+      if (k < scatter_end) rho_sum[j] += w;
+      lane[l] += w;
+    }
+  }
+  return lane_sum(lane);
+}
+
+/// The state one force loop reads, as raw arrays (pointers into Particles and Simulation).
+struct ForceArrays {
+  const double *x, *y, *vx, *vy, *p_over_rho2, *inv_rho, *pair_f, *wall_plane, *wall_sign, *wall_distance;
+  double *ax, *ay;
+  const std::int32_t* j_of;
+};
+
+struct ForceConstants {
+  PeriodicY periodic;
+  double mass;      ///< m (all particles)
+  double two_mu_m;  ///< m (mu_i + mu_j), the same for every pair (eq. 10: mu = mu0)
+  double beta_max;  ///< cap of eq. (8)
+  bool neumann;     ///< boundary particles take the fluid particle's rho and P
+};
+
+/// Eq. (5) between fluid owner i and its fluid neighbours [kb, ke): adds the force to i's
+/// sums and its opposite to each j (the pressure and viscous terms are antisymmetric).
+[[gnu::always_inline]] inline void fluid_pairs(const ForceArrays& a, const ForceConstants& c, const std::size_t i, const std::size_t kb,
+                        const std::size_t ke, double& ax_i, double& ay_i) {
+  const double* __restrict x = a.x;
+  const double* __restrict y = a.y;
+  const double* __restrict vx = a.vx;
+  const double* __restrict vy = a.vy;
+  const double* __restrict pr = a.p_over_rho2;
+  const double* __restrict ir = a.inv_rho;
+  const double* __restrict f = a.pair_f;
+  const std::int32_t* __restrict j_of = a.j_of;
+  double* __restrict ax = a.ax;
+  double* __restrict ay = a.ay;
+  const PeriodicY periodic = c.periodic;
+  const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], pri = pr[i], vi = c.two_mu_m * ir[i], m = c.mass;
+  double sx[kLanes] = {}, sy[kLanes] = {};
+  for (std::size_t k0 = kb; k0 < ke; k0 += kLanes) {
+#pragma omp simd
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      const std::size_t k = k0 + l;
+      const bool listed = k < ke;
+      const std::int32_t j = j_of[k];
+      const double fk = listed ? f[k] : 0.0;
+      const double dx = xi - x[j];
+      const double dy = periodic.minimum_image(yi - y[j]);
+      // pressure_pair_coefficient (eq. 5) with P/rho^2 precomputed; Morris' term with 1/rho.
+      const double pressure = -m * (pri + pr[j]) * fk;
+      const double viscous = vi * ir[j] * fk;
+      const double fx = pressure * dx + viscous * (vxi - vx[j]);
+      const double fy = pressure * dy + viscous * (vyi - vy[j]);
+      sx[l] += listed ? fx : 0.0;
+      sy[l] += listed ? fy : 0.0;
+      if (listed) {
+        ax[j] -= fx;
+        ay[j] -= fy;
+      }
+    }
+  }
+  ax_i += lane_sum(sx);
+  ay_i += lane_sum(sy);
+}
+
+/// The boundary particle's side of eq. (8): d_i = plane + sign x_i is fluid particle i's
+/// distance from the wall plane of boundary particle b, d_b that of b, and v_i - v_b is
+/// replaced by beta (v_i - V), beta = min(beta_max, 1 + d_b/d_i), V = v_b the wall velocity.
+/// With the Neumann condition b takes i's rho and P. Plain scalars (no struct loads inside the
+/// loop) so that the loops calling it vectorise.
+struct WallPair {
+  double fx, fy;
+};
+template <bool neumann>
+WallPair wall_pair(double m, double two_mu_m, double beta_max, double dx, double dy, double xi,
+                          double vxi, double vyi, double pri, double iri, double vxb, double vyb, double prb,
+                          double irb, double plane, double sign, double d_b, double f) {
+  const double d_i = plane + sign * xi;
+  const double beta = std::min(beta_max, 1.0 + d_b / d_i);
+  if constexpr (neumann) {
+    prb = pri;
+    irb = iri;
+  }
+  const double pressure = -m * (pri + prb) * f;
+  const double viscous = two_mu_m * iri * irb * f;
+  return {pressure * dx + viscous * (beta * (vxi - vxb)), pressure * dy + viscous * (beta * (vyi - vyb))};
+}
+
+/// Eq. (5) with eq. (8) between fluid owner i and its boundary neighbours [kb, ke): adds the
+/// force to i's sums (boundary particles need none).
+template <bool neumann>
+void wall_pairs_of_fluid(const ForceArrays& a, const ForceConstants& c, const std::size_t i,
+                                const std::size_t kb, const std::size_t ke, double& ax_i, double& ay_i) {
+  const double* __restrict x = a.x;
+  const double* __restrict y = a.y;
+  const double* __restrict vx = a.vx;
+  const double* __restrict vy = a.vy;
+  const double* __restrict pr = a.p_over_rho2;
+  const double* __restrict ir = a.inv_rho;
+  const double* __restrict f = a.pair_f;
+  const double* __restrict plane = a.wall_plane;
+  const double* __restrict sign = a.wall_sign;
+  const double* __restrict dist = a.wall_distance;
+  const std::int32_t* __restrict j_of = a.j_of;
+  const PeriodicY periodic = c.periodic;
+  const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], pri = pr[i], iri = ir[i];
+  const double m = c.mass, two_mu_m = c.two_mu_m, beta_max = c.beta_max;
+  double sx[kLanes] = {}, sy[kLanes] = {};
+  for (std::size_t k0 = kb; k0 < ke; k0 += kLanes) {
+#pragma omp simd
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      const std::size_t k = k0 + l;
+      const std::int32_t j = j_of[k];
+      const bool listed = k < ke;
+      const double fk = listed ? f[k] : 0.0;
+      const double dx = xi - x[j];
+      const double dy = periodic.minimum_image(yi - y[j]);
+      const WallPair w =
+          wall_pair<neumann>(m, two_mu_m, beta_max, dx, dy, xi, vxi, vyi, pri, iri, vx[j], vy[j], pr[j], ir[j],
+                             listed ? plane[j] : 1.0, sign[j], dist[j], fk);
+      // A lane past the end may hold a fluid j (plane = sign = 0, so d_i = 0): its plane is
+      // replaced so that d_i != 0, and with fk = 0 its force is exactly 0. (Selecting the sum
+      // instead would make GCC keep the division in a branch and not vectorise.)
+      sx[l] += w.fx;
+      sy[l] += w.fy;
+    }
+  }
+  ax_i += lane_sum(sx);
+  ay_i += lane_sum(sy);
+}
+
+/// The same pairs owned by boundary particle b, its fluid neighbours [kb, ke): each fluid j
+/// takes its force.
+template <bool neumann>
+void wall_pairs_of_boundary(const ForceArrays& a, const ForceConstants& c, const std::size_t b,
+                                   const std::size_t kb, const std::size_t ke) {
+  const double* __restrict x = a.x;
+  const double* __restrict y = a.y;
+  const double* __restrict vx = a.vx;
+  const double* __restrict vy = a.vy;
+  const double* __restrict pr = a.p_over_rho2;
+  const double* __restrict ir = a.inv_rho;
+  const double* __restrict f = a.pair_f;
+  const std::int32_t* __restrict j_of = a.j_of;
+  double* __restrict ax = a.ax;
+  double* __restrict ay = a.ay;
+  const PeriodicY periodic = c.periodic;
+  const double xb = x[b], yb = y[b], vxb = vx[b], vyb = vy[b], prb = pr[b], irb = ir[b];
+  const double plane = a.wall_plane[b], sign = a.wall_sign[b], d_b = a.wall_distance[b];
+  const double m = c.mass, two_mu_m = c.two_mu_m, beta_max = c.beta_max;
+  for (std::size_t k0 = kb; k0 < ke; k0 += kLanes) {
+#pragma omp simd
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      const std::size_t k = k0 + l;
+      const std::int32_t j = j_of[k];
+      const double fk = k < ke ? f[k] : 0.0;
+      const double dx = x[j] - xb;
+      const double dy = periodic.minimum_image(y[j] - yb);
+      const WallPair w = wall_pair<neumann>(m, two_mu_m, beta_max, dx, dy, x[j], vx[j], vy[j], pr[j], ir[j], vxb,
+                                   vyb, prb, irb, plane, sign, d_b, fk);
+      if (k < ke) {
+        ax[j] += w.fx;
+        ay[j] += w.fy;
+      }
+    }
+  }
+}
+
+}  // namespace pair_loops
 
 }  // namespace sph

@@ -6,11 +6,13 @@
 #include <optional>
 
 #include "sph/core/error.hpp"
-#include "sph/kernels/pair_distance.hpp"
+#include "sph/simulation/pair_terms.hpp"
 
 namespace sph {
 
 namespace {
+
+using namespace pair_loops;
 
 bool boundary_needs_density(const CaseConfig& config) { return config.walls.pressure == WallPressure::summation; }
 
@@ -31,213 +33,6 @@ class TeamStages {
   bool recording_;
   std::optional<StageTimers::Scope> scope_;
 };
-
-// ---- the pair loops over one owner's half list ----------------------------------------------
-// Each walks a list in chunks of kLanes entries; the inner loop over the lanes is what the
-// compiler vectorises (#pragma omp simd, gathers and masked scatters): the j of one list are
-// distinct, so the updates of particle j do not conflict within a chunk. Lanes past the end of
-// the list read valid indices (VerletList::kEntryPadding) and change nothing. Lane l sums
-// entries l, l + kLanes, ...; the lanes are added in a fixed tree: each sum has one order,
-// set by the list alone (not by the thread count, nor by memory alignment), and no scalar
-// remainder loop is needed.
-
-constexpr std::size_t kLanes = 8;
-
-inline double lane_sum(const double (&v)[kLanes]) {
-  return ((v[0] + v[1]) + (v[2] + v[3])) + ((v[4] + v[5]) + (v[6] + v[7]));
-}
-
-/// Eq. (4) for the pairs [kb, ke) of an owner at (xi, yi): returns sum_j W_ij, adds W_ij to
-/// rho_sum[j] for the pairs before scatter_end, stores F_ij = (1/r) dW/dr (0 beyond r_c) for
-/// the force pass.
-template <class Kernel>
-double density_pairs(const Kernel kernel, const PeriodicY periodic, const double rc2, const double xi,
-                     const double yi, const double* __restrict x, const double* __restrict y,
-                     double* __restrict rho_sum, double* __restrict pair_f, const std::int32_t* __restrict j_of,
-                     const std::size_t kb, const std::size_t scatter_end, const std::size_t ke) {
-  const double f_at_0 = kernel.dW_dr_over_r(0.0);  // the limit r -> 0 (coincident particles)
-  double lane[kLanes] = {};
-  for (std::size_t k0 = kb; k0 < ke; k0 += kLanes) {
-#pragma omp simd
-    for (std::size_t l = 0; l < kLanes; ++l) {
-      const std::size_t k = k0 + l;
-      const std::int32_t j = j_of[k];
-      const double dx = xi - x[j];
-      const double dy = periodic.minimum_image(yi - y[j]);
-      const double r2 = dx * dx + dy * dy;
-      const bool listed = k < ke, inside = listed && r2 < rc2;
-      const PairDistance d = pair_distance(r2);
-      const KernelValues v = kernel.W_and_F(d.r, d.inv_r);
-      const double w = inside ? v.W : 0.0;
-      const double f = inside ? (d.inv_r > 0.0 ? v.F : f_at_0) : 0.0;
-      if (listed) pair_f[k] = f;
-      if (k < scatter_end) rho_sum[j] += w;
-      lane[l] += w;
-    }
-  }
-  return lane_sum(lane);
-}
-
-/// The state one force loop reads, as raw arrays (pointers into Particles and Simulation).
-struct ForceArrays {
-  const double *x, *y, *vx, *vy, *p_over_rho2, *inv_rho, *pair_f, *wall_plane, *wall_sign, *wall_distance;
-  double *ax, *ay;
-  const std::int32_t* j_of;
-};
-
-struct ForceConstants {
-  PeriodicY periodic;
-  double mass;      ///< m (all particles)
-  double two_mu_m;  ///< m (mu_i + mu_j), the same for every pair (eq. 10: mu = mu0)
-  double beta_max;  ///< cap of eq. (8)
-  bool neumann;     ///< boundary particles take the fluid particle's rho and P
-};
-
-/// Eq. (5) between fluid owner i and its fluid neighbours [kb, ke): adds the force to i's
-/// sums and its opposite to each j (the pressure and viscous terms are antisymmetric).
-inline void fluid_pairs(const ForceArrays& a, const ForceConstants& c, const std::size_t i, const std::size_t kb,
-                        const std::size_t ke, double& ax_i, double& ay_i) {
-  const double* __restrict x = a.x;
-  const double* __restrict y = a.y;
-  const double* __restrict vx = a.vx;
-  const double* __restrict vy = a.vy;
-  const double* __restrict pr = a.p_over_rho2;
-  const double* __restrict ir = a.inv_rho;
-  const double* __restrict f = a.pair_f;
-  const std::int32_t* __restrict j_of = a.j_of;
-  double* __restrict ax = a.ax;
-  double* __restrict ay = a.ay;
-  const PeriodicY periodic = c.periodic;
-  const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], pri = pr[i], vi = c.two_mu_m * ir[i], m = c.mass;
-  double sx[kLanes] = {}, sy[kLanes] = {};
-  for (std::size_t k0 = kb; k0 < ke; k0 += kLanes) {
-#pragma omp simd
-    for (std::size_t l = 0; l < kLanes; ++l) {
-      const std::size_t k = k0 + l;
-      const bool listed = k < ke;
-      const std::int32_t j = j_of[k];
-      const double fk = listed ? f[k] : 0.0;
-      const double dx = xi - x[j];
-      const double dy = periodic.minimum_image(yi - y[j]);
-      // pressure_pair_coefficient (eq. 5) with P/rho^2 precomputed; Morris' term with 1/rho.
-      const double pressure = -m * (pri + pr[j]) * fk;
-      const double viscous = vi * ir[j] * fk;
-      const double fx = pressure * dx + viscous * (vxi - vx[j]);
-      const double fy = pressure * dy + viscous * (vyi - vy[j]);
-      sx[l] += listed ? fx : 0.0;
-      sy[l] += listed ? fy : 0.0;
-      if (listed) {
-        ax[j] -= fx;
-        ay[j] -= fy;
-      }
-    }
-  }
-  ax_i += lane_sum(sx);
-  ay_i += lane_sum(sy);
-}
-
-/// The boundary particle's side of eq. (8): d_i = plane + sign x_i is fluid particle i's
-/// distance from the wall plane of boundary particle b, d_b that of b, and v_i - v_b is
-/// replaced by beta (v_i - V), beta = min(beta_max, 1 + d_b/d_i), V = v_b the wall velocity.
-/// With the Neumann condition b takes i's rho and P. Plain scalars (no struct loads inside the
-/// loop) so that the loops calling it vectorise.
-struct WallPair {
-  double fx, fy;
-};
-template <bool neumann>
-WallPair wall_pair(double m, double two_mu_m, double beta_max, double dx, double dy, double xi,
-                          double vxi, double vyi, double pri, double iri, double vxb, double vyb, double prb,
-                          double irb, double plane, double sign, double d_b, double f) {
-  const double d_i = plane + sign * xi;
-  const double beta = std::min(beta_max, 1.0 + d_b / d_i);
-  if constexpr (neumann) {
-    prb = pri;
-    irb = iri;
-  }
-  const double pressure = -m * (pri + prb) * f;
-  const double viscous = two_mu_m * iri * irb * f;
-  return {pressure * dx + viscous * (beta * (vxi - vxb)), pressure * dy + viscous * (beta * (vyi - vyb))};
-}
-
-/// Eq. (5) with eq. (8) between fluid owner i and its boundary neighbours [kb, ke): adds the
-/// force to i's sums (boundary particles need none).
-template <bool neumann>
-void wall_pairs_of_fluid(const ForceArrays& a, const ForceConstants& c, const std::size_t i,
-                                const std::size_t kb, const std::size_t ke, double& ax_i, double& ay_i) {
-  const double* __restrict x = a.x;
-  const double* __restrict y = a.y;
-  const double* __restrict vx = a.vx;
-  const double* __restrict vy = a.vy;
-  const double* __restrict pr = a.p_over_rho2;
-  const double* __restrict ir = a.inv_rho;
-  const double* __restrict f = a.pair_f;
-  const double* __restrict plane = a.wall_plane;
-  const double* __restrict sign = a.wall_sign;
-  const double* __restrict dist = a.wall_distance;
-  const std::int32_t* __restrict j_of = a.j_of;
-  const PeriodicY periodic = c.periodic;
-  const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], pri = pr[i], iri = ir[i];
-  const double m = c.mass, two_mu_m = c.two_mu_m, beta_max = c.beta_max;
-  double sx[kLanes] = {}, sy[kLanes] = {};
-  for (std::size_t k0 = kb; k0 < ke; k0 += kLanes) {
-#pragma omp simd
-    for (std::size_t l = 0; l < kLanes; ++l) {
-      const std::size_t k = k0 + l;
-      const std::int32_t j = j_of[k];
-      const bool listed = k < ke;
-      const double fk = listed ? f[k] : 0.0;
-      const double dx = xi - x[j];
-      const double dy = periodic.minimum_image(yi - y[j]);
-      const WallPair w =
-          wall_pair<neumann>(m, two_mu_m, beta_max, dx, dy, xi, vxi, vyi, pri, iri, vx[j], vy[j], pr[j], ir[j],
-                             listed ? plane[j] : 1.0, sign[j], dist[j], fk);
-      // A lane past the end may hold a fluid j (plane = sign = 0, so d_i = 0): its plane is
-      // replaced so that d_i != 0, and with fk = 0 its force is exactly 0. (Selecting the sum
-      // instead would make GCC keep the division in a branch and not vectorise.)
-      sx[l] += w.fx;
-      sy[l] += w.fy;
-    }
-  }
-  ax_i += lane_sum(sx);
-  ay_i += lane_sum(sy);
-}
-
-/// The same pairs owned by boundary particle b, its fluid neighbours [kb, ke): each fluid j
-/// takes its force.
-template <bool neumann>
-void wall_pairs_of_boundary(const ForceArrays& a, const ForceConstants& c, const std::size_t b,
-                                   const std::size_t kb, const std::size_t ke) {
-  const double* __restrict x = a.x;
-  const double* __restrict y = a.y;
-  const double* __restrict vx = a.vx;
-  const double* __restrict vy = a.vy;
-  const double* __restrict pr = a.p_over_rho2;
-  const double* __restrict ir = a.inv_rho;
-  const double* __restrict f = a.pair_f;
-  const std::int32_t* __restrict j_of = a.j_of;
-  double* __restrict ax = a.ax;
-  double* __restrict ay = a.ay;
-  const PeriodicY periodic = c.periodic;
-  const double xb = x[b], yb = y[b], vxb = vx[b], vyb = vy[b], prb = pr[b], irb = ir[b];
-  const double plane = a.wall_plane[b], sign = a.wall_sign[b], d_b = a.wall_distance[b];
-  const double m = c.mass, two_mu_m = c.two_mu_m, beta_max = c.beta_max;
-  for (std::size_t k0 = kb; k0 < ke; k0 += kLanes) {
-#pragma omp simd
-    for (std::size_t l = 0; l < kLanes; ++l) {
-      const std::size_t k = k0 + l;
-      const std::int32_t j = j_of[k];
-      const double fk = k < ke ? f[k] : 0.0;
-      const double dx = x[j] - xb;
-      const double dy = periodic.minimum_image(y[j] - yb);
-      const WallPair w = wall_pair<neumann>(m, two_mu_m, beta_max, dx, dy, x[j], vx[j], vy[j], pr[j], ir[j], vxb,
-                                   vyb, prb, irb, plane, sign, d_b, fk);
-      if (k < ke) {
-        ax[j] += w.fx;
-        ay[j] += w.fy;
-      }
-    }
-  }
-}
 
 }  // namespace
 
@@ -290,6 +85,8 @@ std::size_t Simulation::tracked_particle() const {
 // ---- integrate, walls ------------------------------------------------------------------------
 
 void Simulation::integrate_in_team() {
+  // No barrier at the end (nowait): the walls' loop that follows touches other particles, and
+  // the displacement check after it waits for both.
   Particles& p = particles_;
   const double dt = config_.time.dt;
   const std::size_t n = p.n_fluid;
@@ -298,7 +95,7 @@ void Simulation::integrate_in_team() {
     case IntegratorType::euler:
       // The paper's explicit (forward) Euler: positions move with the velocity at the
       // start of the step, then velocities take the acceleration of that same state.
-#pragma omp for schedule(static)
+#pragma omp for schedule(static) nowait
       for (std::size_t i = 0; i < n; ++i) {
         p.x[i] += dt * p.vx[i];
         p.y[i] = periodic.wrap(p.y[i] + dt * p.vy[i]);
@@ -308,7 +105,7 @@ void Simulation::integrate_in_team() {
       break;
     case IntegratorType::symplectic_euler:
       // Kick, then drift with the new velocity.
-#pragma omp for schedule(static)
+#pragma omp for schedule(static) nowait
       for (std::size_t i = 0; i < n; ++i) {
         p.vx[i] += dt * p.ax[i];
         p.vy[i] += dt * p.ay[i];
@@ -319,7 +116,7 @@ void Simulation::integrate_in_team() {
     case IntegratorType::velocity_verlet:
       // Half kick and drift; the force at the new positions is evaluated with the
       // predicted velocity v + dt a (the viscous term needs one), then the second half kick.
-#pragma omp for schedule(static)
+#pragma omp for schedule(static) nowait
       for (std::size_t i = 0; i < n; ++i) {
         vx_half_[i] = p.vx[i] + 0.5 * dt * p.ax[i];
         vy_half_[i] = p.vy[i] + 0.5 * dt * p.ay[i];
@@ -390,28 +187,50 @@ void Simulation::rebuild_neighbors() {
 // parallel; phase 0 also initialises the sums of its rows and of the row after each (which only
 // it touches in that phase), phase 1 finishes both (all their contributions are then in).
 
+namespace {
+
+/// rho_i = m sum_j W_ij (eq. 4) from the sums, P (eq. 6), and the P/rho^2 and 1/rho the force
+/// loops gather, for particles [first, last).
+template <EosType type>
+void derive_range(const EquationOfState eos, const double m, double* __restrict rho, double* __restrict p,
+                  double* __restrict p_over_rho2, double* __restrict inv_rho, const std::size_t first,
+                  const std::size_t last) {
+#pragma omp simd
+  for (std::size_t i = first; i < last; ++i) {
+    const double r = m * rho[i];
+    const double P = type == EosType::linear ? linear_eos(r, eos.K) : tait_eos(r, eos.rho0, eos.K, eos.gamma);
+    rho[i] = r;
+    p[i] = P;
+    p_over_rho2[i] = P / (r * r);
+    inv_rho[i] = 1.0 / r;
+  }
+}
+
+}  // namespace
+
 void Simulation::derive_row(std::size_t r) {
   Particles& p = particles_;
   const VerletList::Row& row = neighbors_.row(r);
-  const double m = p.mass, rho0 = config_.fluid.density, L = config_.domain.width;
-  const EquationOfState eos = eos_;
-  double max_dev = 0.0;
-  bool inside = true;
-  auto derive = [&](std::size_t i) {
-    const double rho = m * p.rho[i];  // eq. (4): rho_i = m sum_j W_ij
-    p.rho[i] = rho;
-    p.p[i] = eos.pressure(rho);  // eq. (6)
-    p_over_rho2_[i] = p.p[i] / (rho * rho);
-    inv_rho_[i] = 1.0 / rho;
+  auto derive = [&](std::size_t first, std::size_t last) {
+    if (eos_.type == EosType::linear)
+      derive_range<EosType::linear>(eos_, p.mass, p.rho.data(), p.p.data(), p_over_rho2_.data(), inv_rho_.data(), first, last);
+    else
+      derive_range<EosType::tait>(eos_, p.mass, p.rho.data(), p.p.data(), p_over_rho2_.data(), inv_rho_.data(), first, last);
   };
+  derive(row.fluid_begin, row.fluid_end);
+  if (boundary_density_) derive(row.boundary_begin, row.boundary_end);
+  // The guard's inputs: density deviation and fluid particles inside the channel.
+  const double* rho = p.rho.data();
+  const double* x = p.x.data();
+  const double rho0 = config_.fluid.density, L = config_.domain.width;
+  double max_dev = 0.0;
+  int inside = 1;
+#pragma omp simd reduction(max : max_dev) reduction(& : inside)
   for (std::size_t i = row.fluid_begin; i < row.fluid_end; ++i) {
-    derive(i);
-    max_dev = std::max(max_dev, std::abs(p.rho[i] - rho0) / rho0);
-    inside &= (p.x[i] > 0.0) & (p.x[i] < L);
+    max_dev = std::max(max_dev, std::abs(rho[i] - rho0) / rho0);
+    inside &= static_cast<int>((x[i] > 0.0) & (x[i] < L));
   }
-  if (boundary_density_)
-    for (std::size_t i = row.boundary_begin; i < row.boundary_end; ++i) derive(i);
-  row_guard_[r] = {max_dev, inside};
+  row_guard_[r] = {max_dev, inside != 0};
 }
 
 template <class Kernel>
@@ -555,6 +374,26 @@ void Simulation::guard() {
   if (!inside || !(max_density_deviation_ <= config_.guard.max_density_deviation)) check_state();
 }
 
+void Simulation::compute_density() {
+#pragma omp parallel
+  {
+    TeamStages stages(timers_);
+    stages.start(Stage::density);
+    std::visit([&](const auto& kernel) { density_in_team(kernel); }, kernel_);
+    stages.stop();
+  }
+}
+
+void Simulation::compute_forces() {
+#pragma omp parallel
+  {
+    TeamStages stages(timers_);
+    stages.start(Stage::forces);
+    forces_in_team();
+    stages.stop();
+  }
+}
+
 void Simulation::evaluate_state() {
 #pragma omp parallel
   evaluate_state_in_team();
@@ -597,6 +436,16 @@ void Simulation::step() {
     }
   }
   guard();
+}
+
+void Simulation::set_fluid_velocity(const std::function<Vec2(double x, double y)>& velocity) {
+  Particles& p = particles_;
+  for (std::size_t i = 0; i < p.n_fluid; ++i) {
+    const Vec2 v = velocity(p.x[i], p.y[i]);
+    p.vx[i] = v.x;
+    p.vy[i] = v.y;
+  }
+  evaluate_state();
 }
 
 void Simulation::restore(Particles particles, std::int64_t step_index) {

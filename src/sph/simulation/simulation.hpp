@@ -10,10 +10,12 @@
 // are bit-identical whatever the thread count. Nothing is allocated in a step without a rebuild.
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "sph/core/periodic.hpp"
+#include "sph/core/vec2.hpp"
 #include "sph/kernels/kernel.hpp"
 #include "sph/neighbors/verlet_list.hpp"
 #include "sph/particles/couette_lattice.hpp"
@@ -59,9 +61,19 @@ class Simulation {
   /// interrupted and an uninterrupted run take identical paths).
   void rebuild_neighbors();
 
+  /// Sets the fluid particles' velocities from a field v(x, y), e.g. a steady profile as the
+  /// initial condition of a benchmark, and evaluates the forces of that state.
+  void set_fluid_velocity(const std::function<Vec2(double x, double y)>& velocity);
+
   /// Full diagnosis of the state: throws InstabilityError naming the step, the particle, the
   /// quantity and the stability limit most likely broken.
   void check_state() const;
+
+  /// The stages of a step on their own, at the current positions and without the guard (for
+  /// bench/): density with pressure (eq. 4, 6), then the forces (eq. 5, 8) from that density.
+  /// Each opens its own parallel region; the state stays that of a step.
+  void compute_density();
+  void compute_forces();
 
  private:
   /// Per-row results of the guard, combined in row order.
@@ -95,7 +107,7 @@ class Simulation {
   VerletList neighbors_;
   StageTimers timers_;
   std::vector<double> vx_half_, vy_half_;  ///< velocity Verlet only
-  std::vector<double> pair_f_;             ///< (1/r) dW/dr of each listed pair, 0 beyond r_c
+  std::vector<double, HugePageAllocator<double>> pair_f_;  ///< (1/r) dW/dr of each listed pair, 0 beyond r_c
   std::vector<double> p_over_rho2_, inv_rho_;
   std::vector<double> wall_plane_, wall_sign_;  ///< boundary j: d_i = plane_j + sign_j x_i (eq. 8)
   std::vector<RowGuard> row_guard_;
