@@ -45,8 +45,9 @@ target_include_directories(sphlab_lib PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BIN
 target_link_libraries(sphlab_lib PUBLIC OpenMP::OpenMP_CXX fmt::fmt tomlplusplus::tomlplusplus
                                         nlohmann_json::nlohmann_json ZLIB::ZLIB)
 target_compile_options(sphlab_lib PRIVATE ${SPHLAB_WARNINGS})
-# Nothing reads errno or the FP exception flags; with them GCC keeps sqrt scalar and will not
-# if-convert the pair loops, so it cannot vectorise them (docs/performance.md). Values unchanged.
+# Nothing reads errno or the FP exception flags: with math-errno GCC keeps sqrt scalar (it must
+# call libm for a negative argument), with trapping math it masks every operation of the kernel's
+# brackets; both slow the pair loops (docs/performance.md). Values unchanged.
 target_compile_options(sphlab_lib PRIVATE -fno-math-errno -fno-trapping-math)
 if(SPHLAB_NATIVE AND NOT SPHLAB_SANITIZE)
   target_compile_options(sphlab_lib PUBLIC -march=native)

@@ -11,7 +11,10 @@ namespace {
 
 std::vector<double> distances_squared(std::size_t n) {
   std::vector<double> r2(n);
-  for (std::size_t k = 0; k < n; ++k) r2[k] = std::pow(0.05 + 0.95 * static_cast<double>(k) / static_cast<double>(n), 2);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double r = 0.05 + 0.95 * static_cast<double>(k) / static_cast<double>(n);
+    r2[k] = r * r;
+  }
   return r2;
 }
 

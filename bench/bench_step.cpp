@@ -32,8 +32,9 @@ void set_counters(benchmark::State& state, const sph::Simulation& sim) {
   const double n = static_cast<double>(sim.particles().n_fluid);
   const double entries = static_cast<double>(sim.neighbors().total_entries());
   const auto iterations = static_cast<double>(state.iterations());
-  state.counters["per_particle"] = benchmark::Counter(iterations * n, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  state.counters["per_entry"] = benchmark::Counter(iterations * entries, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  const auto per = benchmark::Counter::kIsRate | benchmark::Counter::kInvert;  // seconds per item
+  state.counters["per_particle"] = benchmark::Counter(iterations * n, per);
+  state.counters["per_entry"] = benchmark::Counter(iterations * entries, per);
 }
 
 void BM_DisplacementCheck(benchmark::State& state) {

@@ -108,6 +108,15 @@ TEST_P(Determinism, VectorisedLoopsMatchThePairTermsOfTheObservers) {
       sim.kernel());
 }
 
+TEST(DeterminismOfIntegrators, VelocityVerletAndSymplecticEulerToo) {
+  // Velocity Verlet keeps half-step velocities outside Particles, re-sorted at each rebuild.
+  for (const auto integrator : {sph::IntegratorType::velocity_verlet, sph::IntegratorType::symplectic_euler}) {
+    sph::CaseConfig config;
+    config.time.integrator = integrator;
+    expect_identical(run(config, 1), run(config, 2));
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(WallPressures, Determinism,
                          ::testing::Values(sph::WallPressure::neumann, sph::WallPressure::summation));
 

@@ -159,7 +159,8 @@ TEST(VerletList, ListsAreSortedAndKeepPairsWithinCutoffWhileParticlesMoveLessTha
 /// Largest displacement of any particle between two states (minimum image in y).
 double max_displacement(const sph::Particles& a, const sph::Particles& b, const sph::PeriodicY& py) {
   double d = 0.0;
-  for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, std::hypot(a.x[i] - b.x[i], py.minimum_image(a.y[i] - b.y[i])));
+  for (std::size_t i = 0; i < a.size(); ++i)
+    d = std::max(d, std::hypot(a.x[i] - b.x[i], py.minimum_image(a.y[i] - b.y[i])));
   return d;
 }
 

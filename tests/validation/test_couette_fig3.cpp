@@ -85,3 +85,34 @@ TEST_F(Fig3Case, MatchesThePapersSteadyStateNumbers) {
 }
 
 }  // namespace
+
+namespace {
+
+/// Mean mu/mu0 over t = 100..200 of the Fig. 3 case with the given integrator.
+double steady_mu_ratio(sph::IntegratorType integrator) {
+  sph::CaseConfig c;
+  c.time.integrator = integrator;
+  sph::Simulation sim(c);
+  double sum = 0.0;
+  int n = 0;
+  while (sim.time() < 200.0 - 1e-9) {
+    sim.step();
+    if (sim.time() > 100.0 && sim.step_index() % 50 == 0) {
+      sum += *sph::observe(sim).mu_ratio;
+      ++n;
+    }
+  }
+  return sum / n;
+}
+
+TEST(Fig3Integrators, AllThreeGiveTheNewtonianViscosity) {
+  // The paper (section 2.3): velocity Verlet gives almost identical results to explicit
+  // Euler. Measured: 1.0004 (Euler), 1.0004 (symplectic Euler), 1.0003 (velocity Verlet),
+  // each with a standard error of ~0.001. A velocity Verlet whose half-step velocities lost
+  // track of re-sorted particles gave 1.20 here, so 1% separates right from wrong.
+  for (const auto integrator : {sph::IntegratorType::euler, sph::IntegratorType::symplectic_euler,
+                                sph::IntegratorType::velocity_verlet})
+    EXPECT_NEAR(steady_mu_ratio(integrator), 1.0, 0.01) << static_cast<int>(integrator);
+}
+
+}  // namespace

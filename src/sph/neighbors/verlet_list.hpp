@@ -81,7 +81,9 @@ class VerletList {
   /// boundary ones, all indices into entries(). entries() is followed by kEntryPadding valid
   /// indices, so a vector loop may read a little past a list's end.
   [[nodiscard]] std::size_t begin(std::size_t i) const { return static_cast<std::size_t>(offsets_[i]); }
-  [[nodiscard]] std::size_t fluid_end(std::size_t i) const { return begin(i) + static_cast<std::size_t>(fluid_count_[i]); }
+  [[nodiscard]] std::size_t fluid_end(std::size_t i) const {
+    return begin(i) + static_cast<std::size_t>(fluid_count_[i]);
+  }
   [[nodiscard]] std::size_t end(std::size_t i) const { return static_cast<std::size_t>(offsets_[i + 1]); }
   [[nodiscard]] const std::int32_t* entries() const { return indices_.data(); }
   [[nodiscard]] std::size_t total_entries() const { return static_cast<std::size_t>(offsets_.back()); }
@@ -91,6 +93,10 @@ class VerletList {
   /// Every j != i within r_c + skin at the build, in increasing j, for i < n_centres. Built
   /// from the half lists on first use after a rebuild (thread-safe).
   [[nodiscard]] std::span<const std::int32_t> neighbors_of(std::size_t i) const;
+
+  /// The re-sorting of the last rebuild: new index k holds the particle that was at order()[k]
+  /// (for state kept outside Particles, which must follow its particles).
+  [[nodiscard]] std::span<const std::int32_t> order() const { return order_; }
 
   [[nodiscard]] std::size_t n_centres() const { return n_centres_; }
   [[nodiscard]] long builds() const { return builds_; }

@@ -174,8 +174,9 @@ nlohmann::json to_json(const BenchmarkResult& r) {
 }
 
 std::string format_benchmark(const BenchmarkResult& r) {
-  std::string s = fmt::format("sphlab bench — plane Couette flow, {} fluid + {} boundary particles (spacing {}, H = {}), {} threads\n",
-                              r.particles, r.boundary_particles, r.spacing, r.length, r.threads);
+  std::string s = fmt::format(
+      "sphlab bench — plane Couette flow, {} fluid + {} boundary particles (spacing {}, H = {}), {} thread{}\n",
+      r.particles, r.boundary_particles, r.spacing, r.length, r.threads, r.threads == 1 ? "" : "s");
   s += fmt::format("  {} steps in {:.3g} s ({:.3g} s CPU), {} neighbour rebuilds\n", r.steps, r.seconds, r.cpu_seconds,
                    r.rebuilds);
   s += fmt::format("  {:.1f} ns per particle-step (median of segments; {:.1f} .. {:.1f})\n", r.ns_per_particle_step,

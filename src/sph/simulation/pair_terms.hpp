@@ -101,10 +101,12 @@ inline double lane_sum(const double (&v)[kLanes]) {
 /// rho_sum[j] for the pairs before scatter_end, stores F_ij = (1/r) dW/dr (0 beyond r_c) for
 /// the force pass.
 template <class Kernel>
-[[gnu::always_inline]] inline double density_pairs(const Kernel kernel, const PeriodicY periodic, const double rc2, const double xi,
-                     const double yi, const double* __restrict x, const double* __restrict y,
-                     double* __restrict rho_sum, double* __restrict pair_f, const std::int32_t* __restrict j_of,
-                     const std::size_t kb, const std::size_t scatter_end, const std::size_t ke) {
+[[gnu::always_inline]] inline double density_pairs(const Kernel kernel, const PeriodicY periodic, const double rc2,
+                                                   const double xi, const double yi, const double* __restrict x,
+                                                   const double* __restrict y, double* __restrict rho_sum,
+                                                   double* __restrict pair_f, const std::int32_t* __restrict j_of,
+                                                   const std::size_t kb, const std::size_t scatter_end,
+                                                   const std::size_t ke) {
   double lane[kLanes] = {};
   for (std::size_t k0 = kb; k0 < ke; k0 += kLanes) {
 #pragma omp simd
@@ -145,8 +147,8 @@ struct ForceConstants {
 
 /// Eq. (5) between fluid owner i and its fluid neighbours [kb, ke): adds the force to i's
 /// sums and its opposite to each j (the pressure and viscous terms are antisymmetric).
-[[gnu::always_inline]] inline void fluid_pairs(const ForceArrays& a, const ForceConstants& c, const std::size_t i, const std::size_t kb,
-                        const std::size_t ke, double& ax_i, double& ay_i) {
+[[gnu::always_inline]] inline void fluid_pairs(const ForceArrays& a, const ForceConstants& c, const std::size_t i,
+                                              const std::size_t kb, const std::size_t ke, double& ax_i, double& ay_i) {
   const double* __restrict x = a.x;
   const double* __restrict y = a.y;
   const double* __restrict vx = a.vx;

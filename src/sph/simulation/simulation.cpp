@@ -163,6 +163,16 @@ void Simulation::rebuild_now() {
 
 void Simulation::rebuild_lists() {
   neighbors_.rebuild(particles_);
+  if (!vx_half_.empty()) {
+    // Velocity Verlet's half-step velocities belong to particles: re-sort them with the
+    // particles (fluid particles stay among the first n_fluid places).
+    const std::span<const std::int32_t> order = neighbors_.order();
+    for (std::vector<double>* v : {&vx_half_, &vy_half_}) {
+      resort_scratch_.resize(v->size());
+      for (std::size_t k = 0; k < v->size(); ++k) resort_scratch_[k] = (*v)[static_cast<std::size_t>(order[k])];
+      v->swap(resort_scratch_);
+    }
+  }
   // What depends on the particle order or the list layout.
   pair_f_.resize(neighbors_.total_entries() + VerletList::kEntryPadding);
   const Particles& p = particles_;
@@ -212,10 +222,12 @@ void Simulation::derive_row(std::size_t r) {
   Particles& p = particles_;
   const VerletList::Row& row = neighbors_.row(r);
   auto derive = [&](std::size_t first, std::size_t last) {
+    double* rho = p.rho.data();
+    double* pressure = p.p.data();
     if (eos_.type == EosType::linear)
-      derive_range<EosType::linear>(eos_, p.mass, p.rho.data(), p.p.data(), p_over_rho2_.data(), inv_rho_.data(), first, last);
+      derive_range<EosType::linear>(eos_, p.mass, rho, pressure, p_over_rho2_.data(), inv_rho_.data(), first, last);
     else
-      derive_range<EosType::tait>(eos_, p.mass, p.rho.data(), p.p.data(), p_over_rho2_.data(), inv_rho_.data(), first, last);
+      derive_range<EosType::tait>(eos_, p.mass, rho, pressure, p_over_rho2_.data(), inv_rho_.data(), first, last);
   };
   derive(row.fluid_begin, row.fluid_end);
   if (boundary_density_) derive(row.boundary_begin, row.boundary_end);

@@ -106,7 +106,8 @@ class Simulation {
   Particles particles_;
   VerletList neighbors_;
   StageTimers timers_;
-  std::vector<double> vx_half_, vy_half_;  ///< velocity Verlet only
+  std::vector<double> vx_half_, vy_half_;  ///< velocity Verlet only; re-sorted with the particles
+  std::vector<double> resort_scratch_;
   std::vector<double, HugePageAllocator<double>> pair_f_;  ///< (1/r) dW/dr of each listed pair, 0 beyond r_c
   std::vector<double> p_over_rho2_, inv_rho_;
   std::vector<double> wall_plane_, wall_sign_;  ///< boundary j: d_i = plane_j + sign_j x_i (eq. 8)
