@@ -199,6 +199,35 @@ void Simulation::rebuild_neighbors() {
 
 namespace {
 
+/// The two-phase schedule of both pair passes, called inside a parallel region: init_row(r)
+/// starts row r's sums, do_row(r) adds the pairs row r owns (to its rows and the next), and
+/// finish_row(r) derives what needs row r's complete sums. A single row runs on one thread.
+template <class Init, class Do, class Finish>
+void for_rows_by_parity(std::size_t n_rows, Init&& init_row, Do&& do_row, Finish&& finish_row) {
+  if (n_rows == 1) {
+#pragma omp single
+    {
+      init_row(0);
+      do_row(0);
+      finish_row(0);
+    }
+    return;
+  }
+  const std::size_t half = n_rows / 2;
+#pragma omp for schedule(static)
+  for (std::size_t q = 0; q < half; ++q) {
+    init_row(2 * q);
+    init_row(2 * q + 1);
+    do_row(2 * q);
+  }
+#pragma omp for schedule(static)
+  for (std::size_t q = 0; q < half; ++q) {
+    do_row(2 * q + 1);
+    finish_row(2 * q + 1);
+    finish_row((2 * q + 2) % n_rows);
+  }
+}
+
 /// rho_i = m sum_j W_ij (eq. 4) from the sums, P (eq. 6), and the P/rho^2 and 1/rho the force
 /// loops gather, for particles [first, last).
 template <EosType type>
@@ -277,28 +306,7 @@ void Simulation::density_in_team(const Kernel& kernel_ref) {
       if (bd) rho[i] += sum;
     }
   };
-  if (n_rows == 1) {
-#pragma omp single
-    {
-      init_row(0);
-      do_row(0);
-      derive_row(0);
-    }
-    return;
-  }
-  const std::size_t half = n_rows / 2;
-#pragma omp for schedule(static)
-  for (std::size_t q = 0; q < half; ++q) {
-    init_row(2 * q);
-    init_row(2 * q + 1);
-    do_row(2 * q);
-  }
-#pragma omp for schedule(static)
-  for (std::size_t q = 0; q < half; ++q) {
-    do_row(2 * q + 1);
-    derive_row(2 * q + 1);
-    derive_row((2 * q + 2) % n_rows);
-  }
+  for_rows_by_parity(n_rows, init_row, do_row, [this](std::size_t r) { derive_row(r); });
 }
 
 void Simulation::forces_in_team() {
@@ -340,23 +348,7 @@ void Simulation::forces_in_team() {
         wall_pairs_of_boundary<false>(a, c, b, nl.begin(b), nl.fluid_end(b));
     }
   };
-  if (n_rows == 1) {
-#pragma omp single
-    {
-      init_row(0);
-      do_row(0);
-    }
-    return;
-  }
-  const std::size_t half = n_rows / 2;
-#pragma omp for schedule(static)
-  for (std::size_t q = 0; q < half; ++q) {
-    init_row(2 * q);
-    init_row(2 * q + 1);
-    do_row(2 * q);
-  }
-#pragma omp for schedule(static)
-  for (std::size_t q = 0; q < half; ++q) do_row(2 * q + 1);
+  for_rows_by_parity(n_rows, init_row, do_row, [](std::size_t) {});
 }
 
 void Simulation::evaluate_state_in_team() {
