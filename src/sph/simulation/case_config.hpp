@@ -75,7 +75,7 @@ struct OutputConfig {
 };
 
 struct NeighborsConfig {
-  double skin = 0.1;  ///< Verlet skin added to the cut-off, in units of the cut-off
+  double skin = 0.03; ///< Verlet skin added to the cut-off, in units of the cut-off
 };
 
 struct GuardConfig {
