@@ -23,14 +23,14 @@ find_package(ZLIB REQUIRED)
 find_package(GTest REQUIRED)
 find_package(MPI COMPONENTS CXX)
 
-# The version a run directory records: the project version plus the git commit when known.
-execute_process(COMMAND git describe --always --dirty --tags
-                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE SPHLAB_GIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT SPHLAB_GIT)
-  set(SPHLAB_GIT "unknown")
-endif()
-configure_file(src/sph/core/version.hpp.in ${CMAKE_BINARY_DIR}/generated/sph/core/version.hpp @ONLY)
+# The version a run directory records: the project version plus the git commit, taken at every
+# build (cmake/write_version.cmake), not only at configure time.
+set(SPHLAB_VERSION_HPP ${CMAKE_BINARY_DIR}/generated/sph/core/version.hpp)
+add_custom_target(sphlab_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DINPUT=${CMAKE_SOURCE_DIR}/src/sph/core/version.hpp.in
+          -DOUTPUT=${SPHLAB_VERSION_HPP} -DPROJECT_VERSION=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/cmake/write_version.cmake
+  BYPRODUCTS ${SPHLAB_VERSION_HPP}
+  COMMENT "version.hpp from git describe")
 
 set(SPHLAB_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(SPHLAB_SANITIZE)
@@ -41,6 +41,7 @@ endif()
 # ---- the library: every source under src/sph ----
 file(GLOB_RECURSE SPHLAB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/sph/*.cpp)
 add_library(sphlab_lib STATIC ${SPHLAB_SOURCES})
+add_dependencies(sphlab_lib sphlab_version)
 target_include_directories(sphlab_lib PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(sphlab_lib PUBLIC OpenMP::OpenMP_CXX fmt::fmt tomlplusplus::tomlplusplus
                                         nlohmann_json::nlohmann_json ZLIB::ZLIB)
