@@ -16,6 +16,7 @@
 #include "sph/io/case_loader.hpp"
 #include "sph/io/checkpoint_file.hpp"
 #include "sph/io/csv_reader.hpp"
+#include "sph/io/directory_lock.hpp"
 #include "sph/io/vtu_writer.hpp"
 
 namespace fs = std::filesystem;
@@ -53,6 +54,21 @@ class CliRun : public ::testing::Test {
   }
   fs::path dir_;
 };
+
+TEST_F(CliRun, ARunDirectoryInUseIsRefusedAndLeftAlone) {
+  // Another process (here: this test) holds the run directory: `sphlab run` must stop with a
+  // clear message and write nothing into it.
+  const fs::path run = dir_ / "run";
+  fs::create_directories(run);
+  const sph::DirectoryLock held(run);
+  const Result r = sphlab("run -o " + run.string() + " --set time.end=2 --no-plot");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("is in use by another sphlab process (pid " + std::to_string(::getpid()) + ")"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(run / "config.toml"));
+  EXPECT_FALSE(fs::exists(run / "timeseries.csv"));
+}
 
 TEST_F(CliRun, WritesEveryOutputOfARunDirectory) {
   const fs::path run = dir_ / "run";

@@ -7,8 +7,10 @@
 #include <cstdio>
 #include <fstream>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include "sph/io/csv_reader.hpp"
+#include "sph/io/directory_lock.hpp"
 
 namespace fs = std::filesystem;
 
@@ -81,6 +83,28 @@ TEST(StudySmoke, RunsSkipsResumesAndRefusesAChangedCase) {
   EXPECT_NE(changed.output.find("holds a different case (fluid.stiffness = 1.625 there, 2.0 in the study)"),
             std::string::npos)
       << changed.output;
+  fs::remove_all(dir);
+}
+
+TEST(StudySmoke, ACaseInUseByAnotherProcessIsLeftToIt) {
+  // Another process holds one case's run directory (here: this test): the study runs the other
+  // case, reports that one as not run, names the holder, and does not touch its directory.
+  const fs::path dir = smoke_study("study_in_use", 1.0);
+  const fs::path held = dir / "out" / "walls.right_velocity=0.1";
+  fs::create_directories(held);
+  const Result r = [&] {
+    const sph::DirectoryLock lock(held);
+    return shell(std::string(SPHLAB_EXE) + " study " + (dir / "smoke.toml").string() + " -o " + (dir / "out").string());
+  }();
+  EXPECT_NE(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("case 1 (walls.right_velocity=0.1) not run: error: run directory"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("is in use by another sphlab process (pid " + std::to_string(::getpid()) + ")"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(held / "run.log"));
+  EXPECT_FALSE(fs::exists(held / "case.toml"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "walls.right_velocity=0.2" / "summary.json"));
   fs::remove_all(dir);
 }
 

@@ -19,6 +19,7 @@
 #include "sph/io/case_loader.hpp"
 #include "sph/io/csv_reader.hpp"
 #include "sph/io/csv_writer.hpp"
+#include "sph/io/directory_lock.hpp"
 #include "sph/io/vtu_writer.hpp"
 #include "sph/simulation/observation.hpp"
 #include "sph/simulation/plot.hpp"
@@ -211,6 +212,8 @@ nlohmann::json run_case(const CaseConfig& config, const RunOptions& options, std
     log.flush();
   }
   check_time_step(config, options.allow_unstable, 0.0);
+  fs::create_directories(dir);
+  const DirectoryLock lock(dir);  // until the run's last file is written: one writer per directory
   prepare_directory(dir, options);
 
   Simulation sim(config);

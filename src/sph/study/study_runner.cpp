@@ -21,6 +21,7 @@
 #include "sph/io/atomic_file.hpp"
 #include "sph/io/case_keys.hpp"
 #include "sph/io/case_loader.hpp"
+#include "sph/io/directory_lock.hpp"
 #include "sph/particles/couette_lattice.hpp"
 #include "sph/study/case_status.hpp"
 #include "sph/study/study_results.hpp"
@@ -232,6 +233,18 @@ StudyRunReport run_study_cases(const StudySpec& spec, const std::vector<StudyCas
       pending.pop_front();
       const fs::path dir = options.directory / job.study_case->directory;
       fs::create_directories(dir);
+      try {
+        const DirectoryLock probe(dir);  // another process running this case: touch nothing of it
+      } catch (const RuntimeError& e) {
+        ++report.failed;
+        remaining_cost -= job.cost;
+        const std::string line =
+            fmt::format("case {} ({}) not run: {}", job.study_case->index + 1, job.study_case->directory, e.what());
+        report.failures.push_back(line);
+        log << line << "\n";
+        log.flush();
+        continue;
+      }
       fs::remove(dir / failure_marker);
       write_file_atomically(dir / "case.toml",
                             case_to_toml(job.config, fmt::format("{} ({})", version_string, git_revision)));

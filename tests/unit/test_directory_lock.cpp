@@ -1,0 +1,53 @@
+// One writer per run directory: a second lock on a held directory fails with a message that
+// names the directory and the holder's pid; a released lock can be taken again.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "sph/core/error.hpp"
+#include "sph/io/directory_lock.hpp"
+
+namespace fs = std::filesystem;
+using sph::DirectoryLock;
+
+namespace {
+
+fs::path fresh_directory(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("sphlab-lock-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+}  // namespace
+
+TEST(DirectoryLock, ASecondLockOnAHeldDirectoryFailsNamingTheHolder) {
+  const fs::path dir = fresh_directory("held");
+  std::optional<DirectoryLock> first(std::in_place, dir);
+  try {
+    DirectoryLock second(dir);
+    FAIL() << "the second lock was granted";
+  } catch (const sph::RuntimeError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find(dir.string()), std::string::npos) << message;
+    EXPECT_NE(message.find("in use by another sphlab process (pid " + std::to_string(::getpid()) + ")"),
+              std::string::npos)
+        << message;
+  }
+  first.reset();                        // released
+  EXPECT_NO_THROW(DirectoryLock again(dir));  // and free again
+  fs::remove_all(dir);
+}
+
+TEST(DirectoryLock, AMissingDirectoryIsAClearError) {
+  const fs::path dir = fs::temp_directory_path() / "sphlab-lock-no-such-directory" / "below";
+  try {
+    DirectoryLock lock(dir);
+    FAIL() << "locked a directory that does not exist";
+  } catch (const sph::RuntimeError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot open the lock file"), std::string::npos) << e.what();
+  }
+}
