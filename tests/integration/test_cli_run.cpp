@@ -171,6 +171,27 @@ TEST_F(CliRun, ResumedRunEndsBitForBitLikeAnUninterruptedOne) {
   EXPECT_EQ(a.get_int64("step"), 300);
 }
 
+TEST_F(CliRun, AResumedRunCountsTheWallTimeOfEveryInvocation) {
+  const fs::path run = dir_ / "run";
+  const std::string common = " -q --no-plot --set output.checkpoint_every=1 ";
+  ASSERT_EQ(sphlab("run -o " + run.string() + common + "--set time.end=3").status, 0);
+  const auto first = nlohmann::json::parse(slurp(run / "summary.json"));
+  const auto record = nlohmann::json::parse(slurp(run / "run_time.json"));
+  EXPECT_EQ(record["step"].get<long>(), 150);  // the checkpoint at the last step
+  EXPECT_NEAR(record["wall_seconds"].get<double>(), first["wall_seconds_total"].get<double>(), 0.5);
+
+  ASSERT_EQ(sphlab("run --resume " + run.string() + common + "--set time.end=6").status, 0);
+  const auto second = nlohmann::json::parse(slurp(run / "summary.json"));
+  EXPECT_EQ(second["wall_seconds_total"].get<double>(),
+            record["wall_seconds"].get<double>() + second["wall_seconds"].get<double>());
+
+  // Without the record (a checkpoint of an older sphlab) the total is unknown, not wrong.
+  fs::remove(run / "run_time.json");
+  ASSERT_EQ(sphlab("run --resume " + run.string() + common + "--set time.end=7").status, 0);
+  EXPECT_TRUE(nlohmann::json::parse(slurp(run / "summary.json"))["wall_seconds_total"].is_null());
+  EXPECT_FALSE(fs::exists(run / "run_time.json"));  // and stays unknown at later checkpoints
+}
+
 TEST_F(CliRun, RefusesACorruptOrForeignCheckpoint) {
   const fs::path run = dir_ / "run";
   ASSERT_EQ(sphlab("run -q --no-plot -o " + run.string() + " --set time.end=0.5").status, 0);

@@ -3,8 +3,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <fmt/format.h>
 #include <omp.h>
+#include <optional>
 #include <ostream>
 #include <unistd.h>
 
@@ -174,6 +176,18 @@ class RunWriter {
   WallRamp left_, right_;
 };
 
+/// The wall time recorded in run_time.json if it belongs to `step` (the checkpoint resumed
+/// from); nothing if the record is missing, unreadable or of another step.
+std::optional<double> wall_time_at(const fs::path& record, std::int64_t step) {
+  std::ifstream in(record);
+  if (!in) return std::nullopt;
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (!j.is_object() || !j.contains("step") || !j.contains("wall_seconds") || !j["step"].is_number_integer() ||
+      !j["wall_seconds"].is_number() || j["step"].get<std::int64_t>() != step)
+    return std::nullopt;
+  return j["wall_seconds"].get<double>();
+}
+
 void prepare_directory(const fs::path& dir, const RunOptions& options) {
   if (!options.resume && !options.overwrite && fs::exists(dir / "config.toml"))
     throw InputError(fmt::format("error: run directory {} already holds a run; use `sphlab run --resume {}` to continue "
@@ -181,7 +195,7 @@ void prepare_directory(const fs::path& dir, const RunOptions& options) {
                                  dir.string(), dir.string()));
   fs::create_directories(dir);
   if (options.overwrite && !options.resume)
-    for (const char* stale : {"summary.json", "checkpoint.bin", "profiles.png", "particles.pvd", "failed_state.bin"})
+    for (const char* stale : {"summary.json", "checkpoint.bin", "run_time.json", "profiles.png", "particles.pvd", "failed_state.bin"})
       fs::remove(dir / stale);
 }
 
@@ -218,10 +232,14 @@ nlohmann::json run_case(const CaseConfig& config, const RunOptions& options, std
 
   Simulation sim(config);
   std::optional<double> resume_time;
+  // Wall time of the invocations before this one, up to the checkpoint it resumes from
+  // (run_time.json, written with every checkpoint); unknown if that record is missing.
+  std::optional<double> earlier_wall = 0.0;
   const fs::path checkpoint = dir / "checkpoint.bin";
   if (options.resume && fs::exists(checkpoint)) {
     load_checkpoint(sim, checkpoint);
     resume_time = sim.time();
+    earlier_wall = wall_time_at(dir / "run_time.json", sim.step_index());
     if (!options.quiet) log << fmt::format("resuming from {} at t = {} (step {})\n", checkpoint.string(), sim.time(),
                                            sim.step_index());
   } else {
@@ -252,6 +270,11 @@ nlohmann::json run_case(const CaseConfig& config, const RunOptions& options, std
       writer.flush();
       sim.rebuild_neighbors();  // an interrupted and an uninterrupted run take the same path
       save_checkpoint(sim, checkpoint);
+      if (earlier_wall) {
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        write_file_atomically(dir / "run_time.json",
+                              nlohmann::json{{"step", step}, {"wall_seconds", *earlier_wall + wall}}.dump() + "\n");
+      }
     }
     last_good = sim.particles();
     last_good_step = step;
@@ -288,6 +311,7 @@ nlohmann::json run_case(const CaseConfig& config, const RunOptions& options, std
   summary["steps"] = sim.step_index();
   summary["steps_this_invocation"] = steps_now;
   summary["wall_seconds"] = wall;
+  summary["wall_seconds_total"] = earlier_wall ? nlohmann::json(*earlier_wall + wall) : nlohmann::json(nullptr);
   summary["threads"] = omp_get_max_threads();
   summary["ns_per_particle_step"] =
       steps_now > 0 ? nlohmann::json(1e9 * wall / (static_cast<double>(steps_now) * static_cast<double>(sim.particles().n_fluid)))

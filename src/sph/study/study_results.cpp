@@ -73,7 +73,9 @@ std::string results_csv(const StudySpec& spec, const std::vector<StudyCase>& cas
     cells.push_back(number_cell(at_path(s, {"dissipation", "nominal"})));
     cells.push_back(number_cell(at_path(s, {"dissipation", "total"})));
     cells.push_back(number_cell(at_path(s, {"dissipation", "theoretical"})));
-    cells.push_back(number_cell(at_path(s, {"wall_seconds"})));
+    // All invocations of a resumed run when they were recorded, else its last one.
+    const nlohmann::json& total = at_path(s, {"wall_seconds_total"});
+    cells.push_back(number_cell(total.is_number() ? total : at_path(s, {"wall_seconds"})));
     cells.push_back(number_cell(at_path(s, {"particles"})));
     cells.push_back(number_cell(at_path(s, {"steps"})));
     cells.push_back(number_cell(at_path(s, {"ns_per_particle_step"})));
