@@ -141,7 +141,6 @@ BenchmarkResult run_benchmark(const BenchmarkOptions& options) {
   r.neighbours_per_particle = neighbours_per_fluid_particle(sim);
   r.list_entries_per_particle = static_cast<double>(sim.neighbors().total_entries()) / n;
   const double pair_seconds = r.stage_seconds[static_cast<std::size_t>(Stage::density)] +
-                              r.stage_seconds[static_cast<std::size_t>(Stage::pressure)] +
                               r.stage_seconds[static_cast<std::size_t>(Stage::forces)];
   r.ns_per_neighbour = 1e9 * pair_seconds / (static_cast<double>(r.steps) * n * r.neighbours_per_particle);
   r.peak_rss_bytes = peak_rss_bytes();

@@ -6,10 +6,12 @@
 
 namespace sph {
 
-enum class Stage : std::size_t { walls, neighbors, density, pressure, forces, integrate, guard, count };
+/// density includes the pressure (eq. 6): each cell row's P is derived as soon as its densities
+/// are complete, inside the density pass, so there is no separate pressure stage.
+enum class Stage : std::size_t { walls, neighbors, density, forces, integrate, guard, count };
 
 inline constexpr std::array<const char*, static_cast<std::size_t>(Stage::count)> stage_names{
-    "walls", "neighbors", "density", "pressure", "forces", "integrate", "guard"};
+    "walls", "neighbors", "density", "forces", "integrate", "guard"};
 
 class StageTimers {
  public:
