@@ -170,6 +170,10 @@ def fig4(runs, out, protocol, lines):
         ax2.set_xlabel("x")
         ax2.set_ylabel(f"v_y at t = {t_last:g}")
         ax2.set_title("steady profile (blue bands: square layers)")
+        if v0 == 0:
+            # At rest the velocities are round-off (~1e-16): show them on the scale of the
+            # smallest sheared case rather than magnified into a false profile.
+            ax2.set_ylim(-0.0025, 0.0025)
         ax2.legend(fontsize=8)
         slope_hex, slope_sq = "-", "-"
         if layers and len(sel) == len(layers) and v0 > 0:
