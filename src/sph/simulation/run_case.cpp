@@ -195,7 +195,8 @@ void prepare_directory(const fs::path& dir, const RunOptions& options) {
                                  dir.string(), dir.string()));
   fs::create_directories(dir);
   if (options.overwrite && !options.resume)
-    for (const char* stale : {"summary.json", "checkpoint.bin", "run_time.json", "profiles.png", "particles.pvd", "failed_state.bin"})
+    for (const char* stale :
+         {"summary.json", "checkpoint.bin", "run_time.json", "profiles.png", "particles.pvd", "failed_state.bin"})
       fs::remove(dir / stale);
 }
 
