@@ -309,11 +309,27 @@ def fig6(runs, out, protocol, lines):
     fig.tight_layout()
     fig.savefig(os.path.join(out, "fig6.png"), dpi=120)
     plt.close(fig)
-    lines += ["## Fig. 6", "", "| n | spacing | dt | V0 | ratio | mu/mu0 | stderr | steady | status |",
-              "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
-    for r in sorted(rows, key=lambda r: (num(r, "walls.right_velocity"), num(r, "domain.spacing"))):
-        lines.append(f"| {r['particles'] or '-'} | {r['domain.spacing']} | {r['time.dt']} | {r['walls.right_velocity']} | "
-                     f"{num(r, 'ratio'):.4g} | {num(r, 'mu_ratio'):.4f} | {num(r, 'mu_ratio_stderr'):.2g} | "
+    # Grouped by wall speed (one ratio per group), n increasing, with mu/mu0 relative to n = 760
+    # at the same ratio: the particle-number effect the paper reports.
+    lines += ["## Fig. 6", "", "Per wall speed (ratio), n increasing; 'vs n = 760': mu/mu0 over that of the n = 760 case "
+              "at the same ratio, with the combined standard error.", "",
+              "| V0 | ratio | n | spacing | dt | mu/mu0 | stderr | vs n = 760 | steady | status |",
+              "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+
+    def cell(v, fmt):
+        return "-" if v != v else format(v, fmt)
+
+    base = {num(r, "walls.right_velocity"): r for r in rows
+            if r["status"] == "finished" and num(r, "domain.spacing") == 0.3}
+    for r in sorted(rows, key=lambda r: (num(r, "walls.right_velocity"), -num(r, "domain.spacing"))):
+        v0, mu, se = num(r, "walls.right_velocity"), num(r, "mu_ratio"), num(r, "mu_ratio_stderr")
+        rel = "-"
+        b = base.get(v0)
+        if b is not None and mu == mu and b is not r:
+            mb, sb = num(b, "mu_ratio"), num(b, "mu_ratio_stderr")
+            rel = f"{mu / mb:.4f} +- {((se / mb) ** 2 + (mu * sb / mb ** 2) ** 2) ** 0.5:.4f}"
+        lines.append(f"| {r['walls.right_velocity']} | {cell(num(r, 'ratio'), '.4g')} | {r['particles'] or '-'} | "
+                     f"{r['domain.spacing']} | {r['time.dt']} | {cell(mu, '.4f')} | {cell(se, '.2g')} | {rel} | "
                      f"{r['steady'] or '-'} | {r['status']} |")
     lines.append("")
     return True
