@@ -204,7 +204,7 @@ StudyRunReport run_study_cases(const StudySpec& spec, const std::vector<StudyCas
     // Time left: from this invocation's throughput in particle-steps (finished cases plus the
     // progress of the running ones, read from their timeseries.csv), which includes the
     // parallelism and the load actually met; before any progress, from the ns per
-    // particle-step of finished runs (or 1 us, the solver's speed when this was written).
+    // particle-step of finished runs (or 200 ns, one case per vCPU on the development machine: docs/performance.md).
     double partial = 0.0;
     for (const Running& r : running) {
       const double end = r.job.config.time.end;
@@ -215,7 +215,7 @@ StudyRunReport run_study_cases(const StudySpec& spec, const std::vector<StudyCas
     if (done_cost + partial > 0.0) {
       left = (remaining_cost - partial) * elapsed / (done_cost + partial);
     } else {
-      const double ns = measured_n > 0 ? measured_ns_sum / measured_n : 1000.0;
+      const double ns = measured_n > 0 ? measured_ns_sum / measured_n : 200.0;
       const double parallel = std::min<double>(jobs, static_cast<double>(pending.size() + running.size()));
       if (parallel > 0) left = std::max(0.0, remaining_cost * ns * 1e-9 / parallel - elapsed);
     }
