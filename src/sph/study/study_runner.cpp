@@ -204,7 +204,8 @@ StudyRunReport run_study_cases(const StudySpec& spec, const std::vector<StudyCas
     // Time left: from this invocation's throughput in particle-steps (finished cases plus the
     // progress of the running ones, read from their timeseries.csv), which includes the
     // parallelism and the load actually met; before any progress, from the ns per
-    // particle-step of finished runs (or 200 ns, one case per vCPU on the development machine: docs/performance.md).
+    // particle-step of finished runs (or 200 ns, one case per vCPU on the development
+    // machine: docs/performance.md).
     double partial = 0.0;
     for (const Running& r : running) {
       const double end = r.job.config.time.end;
