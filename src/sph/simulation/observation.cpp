@@ -86,4 +86,32 @@ Observation observe(const Simulation& sim) {
   return o;
 }
 
+OutputFields density_and_pressure_for_output(const Simulation& sim) {
+  const Particles& p = sim.particles();
+  OutputFields out{p.rho, p.p};
+  if (sim.config().walls.pressure != WallPressure::neumann) return out;
+  std::vector<double> weight(p.size(), 0.0), rho_sum(p.size(), 0.0), p_sum(p.size(), 0.0);
+  std::visit(
+      [&](const auto& kernel) {
+        const auto terms = make_pair_terms(sim, kernel, sim.time());
+        // Serial, in particle order: the same numbers whatever the thread count.
+        for (std::size_t i = 0; i < p.n_fluid; ++i)
+          terms.for_each_pair(p, i, sim.neighbors().neighbors_of(i), [&](std::size_t j, const PairGeometry& g) {
+            if (j < p.n_fluid) return;
+            const double w = kernel.W(std::hypot(g.dx, g.dy));
+            weight[j] += w;
+            rho_sum[j] += w * p.rho[i];
+            p_sum[j] += w * p.p[i];
+          });
+      },
+      sim.kernel());
+  const double rho0 = sim.config().fluid.density, p0 = sim.eos().pressure(rho0);
+  for (std::size_t j = p.n_fluid; j < p.size(); ++j) {
+    const bool reached = weight[j] > 0.0;
+    out.rho[j] = reached ? rho_sum[j] / weight[j] : rho0;
+    out.p[j] = reached ? p_sum[j] / weight[j] : p0;
+  }
+  return out;
+}
+
 }  // namespace sph

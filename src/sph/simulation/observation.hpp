@@ -4,6 +4,7 @@
 // fluctuation and the force of the walls on the tracked near-wall particle. Observers read
 // the state; they never change it.
 #include <optional>
+#include <vector>
 
 #include "sph/core/vec2.hpp"
 #include "sph/simulation/simulation.hpp"
@@ -32,5 +33,16 @@ struct Observation {
 bool right_wall_drives(const CaseConfig& config);
 
 Observation observe(const Simulation& sim);
+
+/// Density and pressure of every particle, as fields for the snapshots. Fluid particles and,
+/// under walls.pressure = "summation", boundary particles: their own values. Under the Neumann
+/// condition a boundary particle has no value of its own (each pair gives it the fluid
+/// partner's rho and P), so it shows the kernel-weighted mean of the fluid values within r_c,
+/// sum_i W_ib q_i / sum_i W_ib: the value the condition mirrors into the wall. A boundary
+/// particle within r_c of no fluid particle interacts with nothing; it shows rho0 and P(rho0).
+struct OutputFields {
+  std::vector<double> rho, p;
+};
+OutputFields density_and_pressure_for_output(const Simulation& sim);
 
 }  // namespace sph

@@ -155,9 +155,10 @@ class RunWriter {
     std::vector<std::int32_t> kind(p.size());
     for (std::size_t i = 0; i < p.size(); ++i) kind[i] = static_cast<std::int32_t>(p.kind[i]);
     const std::string file = fmt::format("particles/{}.vtu", name);
+    const OutputFields fields = density_and_pressure_for_output(sim_);
     write_vtu(dir_ / file, p.x, p.y,
-              {VtuField::vector("velocity", p.vx, p.vy), VtuField::scalar("density", p.rho),
-               VtuField::scalar("pressure", p.p), VtuField::integer("kind", kind), VtuField::integer("id", p.id)},
+              {VtuField::vector("velocity", p.vx, p.vy), VtuField::scalar("density", fields.rho),
+               VtuField::scalar("pressure", fields.p), VtuField::integer("kind", kind), VtuField::integer("id", p.id)},
               sim_.time());
     snapshots_.add(sim_.time(), file);
   }
