@@ -189,12 +189,12 @@ std::optional<double> wall_time_at(const fs::path& record, std::int64_t step) {
   return j["wall_seconds"].get<double>();
 }
 
+/// `dir` exists and is locked (run_case): refuses to overwrite a run unless asked, clears stale files.
 void prepare_directory(const fs::path& dir, const RunOptions& options) {
   if (!options.resume && !options.overwrite && fs::exists(dir / "config.toml"))
     throw InputError(fmt::format("error: run directory {} already holds a run; use `sphlab run --resume {}` to continue "
                                  "it or --overwrite to replace it",
                                  dir.string(), dir.string()));
-  fs::create_directories(dir);
   if (options.overwrite && !options.resume)
     for (const char* stale :
          {"summary.json", "checkpoint.bin", "run_time.json", "profiles.png", "particles.pvd", "failed_state.bin"})

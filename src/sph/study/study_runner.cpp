@@ -227,6 +227,16 @@ StudyRunReport run_study_cases(const StudySpec& spec, const std::vector<StudyCas
     std::fflush(stderr);
   };
 
+  // A case that failed or was not run: counted, listed in the report, and said on its own
+  // line (after the progress line on a terminal).
+  auto record_failure = [&](const std::string& line) {
+    ++report.failed;
+    report.failures.push_back(line);
+    if (tty && options.progress) fmt::print(stderr, "\n");
+    log << line << "\n";
+    log.flush();
+  };
+
   show(true);
   while (!pending.empty() || !running.empty()) {
     while (static_cast<int>(running.size()) < jobs && !pending.empty()) {
@@ -237,13 +247,9 @@ StudyRunReport run_study_cases(const StudySpec& spec, const std::vector<StudyCas
       try {
         const DirectoryLock probe(dir);  // another process running this case: touch nothing of it
       } catch (const RuntimeError& e) {
-        ++report.failed;
         remaining_cost -= job.cost;
-        const std::string line =
-            fmt::format("case {} ({}) not run: {}", job.study_case->index + 1, job.study_case->directory, e.what());
-        report.failures.push_back(line);
-        log << line << "\n";
-        log.flush();
+        record_failure(
+            fmt::format("case {} ({}) not run: {}", job.study_case->index + 1, job.study_case->directory, e.what()));
         continue;
       }
       fs::remove(dir / failure_marker);
@@ -278,16 +284,12 @@ StudyRunReport run_study_cases(const StudySpec& spec, const std::vector<StudyCas
         ++report.ran;
         done_cost += done.job.cost;
       } else {
-        ++report.failed;
         const std::string why = r < 0 ? "lost (waitpid failed)" : exit_text(status);
         const std::string line = fmt::format("case {} ({}) failed: {}; see {}", done.job.study_case->index + 1,
                                              done.job.study_case->directory, why, (dir / "run.log").string());
-        report.failures.push_back(line);
         write_file_atomically(dir / failure_marker, fmt::format("{}\n--- last lines of run.log ---\n{}", line,
                                                                 tail_of(dir / "run.log", 20)));
-        if (tty && options.progress) fmt::print(stderr, "\n");
-        log << line << "\n";
-        log.flush();
+        record_failure(line);
       }
       show(true);
     }
