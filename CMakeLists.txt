@@ -80,6 +80,19 @@ foreach(tier unit integration validation)
   endif()
 endforeach()
 
+# Tests of the numbers the drawing scripts derive (label python), with the interpreter the
+# plots use (src/sph/simulation/plot.hpp): Debian's, which has python3-matplotlib.
+if(EXISTS /usr/bin/python3)
+  set(SPHLAB_TEST_PYTHON /usr/bin/python3)
+else()
+  find_program(SPHLAB_TEST_PYTHON python3)
+endif()
+if(SPHLAB_TEST_PYTHON)
+  add_test(NAME python.plot_paper
+           COMMAND ${SPHLAB_TEST_PYTHON} -m unittest discover -s ${CMAKE_SOURCE_DIR}/tests/python -v)
+  set_tests_properties(python.plot_paper PROPERTIES LABELS python)
+endif()
+
 # ---- benchmarks ----
 if(SPHLAB_BENCH)
   find_package(benchmark REQUIRED)

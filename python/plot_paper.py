@@ -26,6 +26,7 @@ except ImportError:
     sys.exit(4)
 
 TOLERANCE = 0.05  # eq. (14): "Newtonian" = mu/mu0 within 5% of 1
+FIT_MIN_EXCESS = 5e-3  # power-law fits of mu/mu0 - 1 use only points above this (see power_law_lines)
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 
@@ -222,6 +223,64 @@ def mu_plot(ax, rows, key, fmt_label):
     ax.legend(fontsize=8)
 
 
+def excess_plot(ax, rows, key, fmt_label):
+    """mu/mu0 - 1 on log-log axes, so that differences of a few 1e-4 near the Newtonian limit,
+    invisible on a linear axis, can be read. Points with mu/mu0 <= 1 cannot be shown there and
+    are left out (the table beside the figure has every point)."""
+    groups = {}
+    for r in finished(rows):
+        groups.setdefault(num(r, key), []).append(r)
+    for g in sorted(groups):
+        rs = [r for r in sorted(groups[g], key=lambda r: num(r, "ratio")) if num(r, "mu_ratio") > 1]
+        if not rs:
+            continue
+        x = [num(r, "ratio") for r in rs]
+        y = [num(r, "mu_ratio") - 1 for r in rs]
+        e = [num(r, "mu_ratio_stderr") for r in rs]
+        lower = [min(ei, 0.9 * yi) for ei, yi in zip(e, y)]  # a log axis cannot show a bar through 0
+        line = ax.errorbar(x, y, yerr=[lower, e], fmt="-", capsize=3, label=fmt_label(g, groups[g]))
+        color = line[0].get_color()
+        for r, xi, yi in zip(rs, x, y):
+            ax.plot([xi], [yi], "o", color=color, mfc=color if r["steady"] == "1" else "white", ms=5)
+    ax.axvline(3e-3, color="0.5", ls=":", lw=0.8)
+    ax.axhline(TOLERANCE, color="0.5", ls="--", lw=0.8)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("nu0 * gamma_dot / K")
+    ax.set_ylabel(f"mu / mu0 - 1  (dashed: {TOLERANCE:.0%})")
+    ax.legend(fontsize=8)
+
+
+def power_law_lines(rows, key, name):
+    """Table lines: a least-squares fit of log(mu/mu0 - 1) against log(ratio) per value of KEY and
+    over all of them, on the steady points with mu/mu0 > 1 (unweighted, in logs). The measured
+    excess falls as a power of the ratio, so the fit states each curve in two numbers, and the
+    tolerance criterion of eq. (14) follows from it: ratio_c = (tolerance / C)^(1/p).
+    Only points with mu/mu0 - 1 > FIT_MIN_EXCESS enter: below it a floor of ~1e-3 that does not
+    fall with the ratio (K = 1.625 at ratio 6e-3 .. 2.5e-2: 1.3e-3 .. 0.7e-3) is comparable to the
+    excess and would bend the fit."""
+    def fit(rs):
+        pts = [(math.log(num(r, "ratio")), math.log(num(r, "mu_ratio") - 1)) for r in rs
+               if r["steady"] == "1" and num(r, "mu_ratio") - 1 > FIT_MIN_EXCESS and num(r, "ratio") > 0]
+        if len(pts) < 3:
+            return f"{len(pts)} | - | - | - | - (fewer than 3 points) |"
+        mx, my = sum(x for x, _ in pts) / len(pts), sum(y for _, y in pts) / len(pts)
+        slope = sum((x - mx) * (y - my) for x, y in pts) / sum((x - mx) ** 2 for x, _ in pts)
+        icpt = my - slope * mx
+        worst = max(abs(y - icpt - slope * x) for x, y in pts) / math.log(10)
+        c = math.exp(icpt)
+        return f"{len(pts)} | {slope:.3f} | {c:.3g} | {worst:.3f} | {(TOLERANCE / c) ** (1 / slope):.3g} |"
+    done = finished(rows)
+    lines = ["", f"Power law mu/mu0 - 1 = C * ratio^p, least squares in logs over the steady points with "
+             f"mu/mu0 - 1 > {FIT_MIN_EXCESS:g}; "
+             f"ratio_c: where the fit crosses {TOLERANCE:.0%}.", "",
+             f"| {name} | points | p | C | largest residual (log10) | ratio_c |", "| --- | --- | --- | --- | --- | --- |"]
+    for v in sorted({num(r, key) for r in done}):
+        lines.append(f"| {v:g} | " + fit([r for r in done if num(r, key) == v]))
+    lines += [f"| all | " + fit(done), ""]
+    return lines
+
+
 def critical_ratio(rows):
     """Eq. (14): the ratio above which every steady measured mu/mu0 is within TOLERANCE of 1,
     log-interpolated where |mu/mu0 - 1| crosses TOLERANCE."""
@@ -258,8 +317,9 @@ def fig5(runs, out, protocol, lines, data_out):
         lines.append(f"| {num(r, 'fluid.stiffness'):g} | {num(r, 'walls.right_velocity'):g} | {num(r, 'ratio'):.4g} | "
                      f"{num(r, 'mu_ratio'):.4f} | {num(r, 'mu_ratio_stderr'):.2g} | {r['steady']} | "
                      f"{num(r, 'window_t_begin'):g} .. {num(r, 'window_t_end'):g} |")
+    lines += power_law_lines(rows, "fluid.stiffness", "K")
     rc, how = critical_ratio(rows)
-    lines += ["", "## Eq. (14)", "",
+    lines += ["## Eq. (14)", "",
               f"Newtonian criterion: the ratio above which every steady mu/mu0 of Fig. 5 is within {TOLERANCE:.0%} of 1.", ""]
     if rc:
         lines += [f"- measured ratio_c = {rc:.3g} ({how}); the paper: 3e-3",
@@ -303,9 +363,12 @@ def fig6(runs, out, protocol, lines):
     rows = read_results(runs, "fig6")
     if not finished(rows):
         return False
-    fig, ax = plt.subplots(figsize=(6.5, 4.5))
-    mu_plot(ax, rows, "particles", lambda n, rs: f"n = {n:.0f} (a = {num(rs[0], 'domain.spacing'):g})")
+    fig, (ax, ax_excess) = plt.subplots(1, 2, figsize=(12, 4.5))
+    label = lambda n, rs: f"n = {n:.0f} (a = {num(rs[0], 'domain.spacing'):g})"
+    mu_plot(ax, rows, "particles", label)
     ax.set_title(f"Fig. 6: K = 6.5, {label_protocol(protocol)}\nhollow: not steady")
+    excess_plot(ax_excess, rows, "particles", label)
+    ax_excess.set_title("the same as mu/mu0 - 1, log-log:\nthe differences at large ratio (paper: 'slight')")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "fig6.png"), dpi=120)
     plt.close(fig)
@@ -331,6 +394,7 @@ def fig6(runs, out, protocol, lines):
         lines.append(f"| {r['walls.right_velocity']} | {cell(num(r, 'ratio'), '.4g')} | {r['particles'] or '-'} | "
                      f"{r['domain.spacing']} | {r['time.dt']} | {cell(mu, '.4f')} | {cell(se, '.2g')} | {rel} | "
                      f"{r['steady'] or '-'} | {r['status']} |")
+    lines += power_law_lines(rows, "particles", "n")
     lines.append("")
     return True
 
