@@ -69,6 +69,7 @@ int paper(const PaperArguments& a) {
     options.directory = runs / name;
     options.threads = std::max(1, a.threads);
     options.jobs = a.jobs > 0 ? a.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / options.threads);
+    options.after_each_case = [&] { sph::write_results(spec, cases, options.directory); };
     double wall = 0.0;
     if (!a.no_run) {
       std::cout << fmt::format("study {} ({}): {} cases in {}\n", name, file.string(), cases.size(),

@@ -91,6 +91,9 @@ int run(const StudyArguments& a) {
       options.share = sph::cases_for_rank(cases.size(), world.rank, world.ranks);
       options.label = fmt::format("rank {}/{}", world.rank, world.ranks);
     }
+    // results.csv kept current as cases finish (rank 0 only: one writer; it reads every rank's
+    // run directories, so under MPI it shows the other ranks' cases finished so far too).
+    if (world.rank == 0) options.after_each_case = [&] { sph::write_results(spec, cases, dir); };
     if (world.rank == 0)
       std::cout << fmt::format("study {}: {} cases in {}, {} at a time per rank x {} thread(s){}\n", spec.name,
                                cases.size(), dir.string(), options.jobs, options.threads,

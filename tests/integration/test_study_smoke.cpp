@@ -4,9 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <chrono>
+#include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <fcntl.h>
 #include <fstream>
 #include <sys/wait.h>
+#include <thread>
 #include <unistd.h>
 
 #include "sph/io/csv_reader.hpp"
@@ -105,6 +110,46 @@ TEST(StudySmoke, ACaseInUseByAnotherProcessIsLeftToIt) {
   EXPECT_FALSE(fs::exists(held / "run.log"));
   EXPECT_FALSE(fs::exists(held / "case.toml"));
   EXPECT_TRUE(fs::exists(dir / "out" / "walls.right_velocity=0.2" / "summary.json"));
+  fs::remove_all(dir);
+}
+
+TEST(StudySmoke, ResultsCsvIsCurrentWhileTheStudyRunsAndAfterItIsKilled) {
+  // Two cases one after the other: a short one (t = 1, well under a second) and a long one
+  // (t = 2000, 1e5 steps, ~15 s or more). results.csv must show the first as finished while the
+  // second still runs, and keep it when the study is killed there (SIGKILL: no clean-up code runs).
+  const fs::path dir = fs::temp_directory_path() / "sphlab_test_study_killed";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "s.toml") << "[study]\nname = \"killed\"\n[study.grid]\n\"time.end\" = [1.0, 2000.0]\n";
+  const fs::path results = dir / "out" / "results.csv";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    setpgid(0, 0);  // own process group: the kill below reaches the study and its running case
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, STDOUT_FILENO);
+    dup2(null, STDERR_FILENO);
+    execl(SPHLAB_EXE, SPHLAB_EXE, "study", (dir / "s.toml").c_str(), "-o", (dir / "out").c_str(), "-j", "1",
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  setpgid(pid, pid);
+  bool seen = false;
+  for (int k = 0; k < 1200 && !seen; ++k) {  // up to 60 s for the first case
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    seen = finished_rows(results) == 1u;
+  }
+  int status = 0;
+  const bool still_running = waitpid(pid, &status, WNOHANG) == 0;
+  kill(-pid, SIGKILL);
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(seen) << "results.csv never showed the first case finished";
+  EXPECT_TRUE(still_running) << "the study ended before the check: the second case is too short for this test";
+  const sph::CsvTable t = sph::read_csv(results);
+  ASSERT_EQ(t.rows.size(), 2u);
+  EXPECT_EQ(t.rows[0][t.index("time.end")], 1.0);
+  EXPECT_GT(t.rows[0][t.index("mu_ratio")], 0.0);
+  EXPECT_TRUE(std::isnan(t.rows[1][t.index("mu_ratio")]));  // the killed case: a row, no numbers
   fs::remove_all(dir);
 }
 

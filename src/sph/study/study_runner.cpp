@@ -291,6 +291,14 @@ StudyRunReport run_study_cases(const StudySpec& spec, const std::vector<StudyCas
                                                                 tail_of(dir / "run.log", 20)));
         record_failure(line);
       }
+      if (options.after_each_case) {
+        try {
+          options.after_each_case();
+        } catch (const std::exception& e) {
+          if (tty && options.progress) fmt::print(stderr, "\n");
+          log << "warning: after case " << done.job.study_case->index + 1 << ": " << e.what() << "\n";
+        }
+      }
       show(true);
     }
     show(false);

@@ -6,6 +6,7 @@
 // ones (checkpoint.bin) continue, others start over. No MPI here: an MPI caller passes its
 // share of the case indices (case_dealing.hpp).
 #include <filesystem>
+#include <functional>
 #include <iosfwd>
 #include <optional>
 #include <string>
@@ -23,6 +24,10 @@ struct StudyRunOptions {
   std::optional<std::vector<std::size_t>> share;  ///< case indices to run; empty: all
   std::string label;                  ///< prefix of the progress line ("rank 1/2")
   bool progress = true;               ///< progress line on stderr
+  /// Called in this process after each case of the share finishes or fails, so that results.csv
+  /// can be kept current while a long study runs (and is current if the study is killed). An
+  /// exception from it is reported on the log stream and does not stop the study.
+  std::function<void()> after_each_case;
 };
 
 struct StudyRunReport {
