@@ -265,7 +265,10 @@ def power_law_lines(rows, key, name):
         if len(pts) < 3:
             return f"{len(pts)} | - | - | - | - (fewer than 3 points) |"
         mx, my = sum(x for x, _ in pts) / len(pts), sum(y for _, y in pts) / len(pts)
-        slope = sum((x - mx) * (y - my) for x, y in pts) / sum((x - mx) ** 2 for x, _ in pts)
+        spread = sum((x - mx) ** 2 for x, _ in pts)
+        if spread == 0:  # e.g. a partial Fig. 6 with several n at one ratio: no slope to fit
+            return f"{len(pts)} | - | - | - | - (all points at one ratio) |"
+        slope = sum((x - mx) * (y - my) for x, y in pts) / spread
         icpt = my - slope * mx
         worst = max(abs(y - icpt - slope * x) for x, y in pts) / math.log(10)
         c = math.exp(icpt)

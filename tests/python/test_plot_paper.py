@@ -60,6 +60,14 @@ class PowerLawFit(unittest.TestCase):
         self.assertEqual(fits[0][2], "-")
 
 
+    def test_points_at_one_ratio_only_give_no_fit_instead_of_a_crash(self):
+        rows = [row(4e-4, 1.4 + 0.01 * k, n=n) for k, n in enumerate((760, 1710, 3080))]
+        fits = table_rows(plot_paper.power_law_lines(rows, "n", "n"), "| n |")
+        self.assertEqual(fits[-1][0], "all")
+        self.assertEqual(fits[-1][1], "3")
+        self.assertIn("one ratio", fits[-1][5])
+
+
 class CriticalRatio(unittest.TestCase):
     def test_log_interpolates_the_tolerance_crossing(self):
         # |mu/mu0 - 1| = 0.1 at 1e-3 and 0.02 at 4e-3: TOLERANCE = 0.05 is crossed at
