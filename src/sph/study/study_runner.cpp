@@ -227,14 +227,17 @@ StudyRunReport run_study_cases(const StudySpec& spec, const std::vector<StudyCas
     std::fflush(stderr);
   };
 
-  // A case that failed or was not run: counted, listed in the report, and said on its own
-  // line (after the progress line on a terminal).
-  auto record_failure = [&](const std::string& line) {
-    ++report.failed;
-    report.failures.push_back(line);
+  // A line of its own on the log (after the progress line on a terminal).
+  auto say = [&](const std::string& line) {
     if (tty && options.progress) fmt::print(stderr, "\n");
     log << line << "\n";
     log.flush();
+  };
+  // A case that failed or was not run: counted, listed in the report, and said.
+  auto record_failure = [&](const std::string& line) {
+    ++report.failed;
+    report.failures.push_back(line);
+    say(line);
   };
 
   show(true);
@@ -295,8 +298,7 @@ StudyRunReport run_study_cases(const StudySpec& spec, const std::vector<StudyCas
         try {
           options.after_each_case();
         } catch (const std::exception& e) {
-          if (tty && options.progress) fmt::print(stderr, "\n");
-          log << "warning: after case " << done.job.study_case->index + 1 << ": " << e.what() << "\n";
+          say(fmt::format("warning: after case {}: {}", done.job.study_case->index + 1, e.what()));
         }
       }
       show(true);
