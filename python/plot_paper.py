@@ -201,54 +201,47 @@ def fig4(runs, out, protocol, lines):
     return True
 
 
-def mu_plot(ax, rows, key, fmt_label):
+def draw_curves(ax, rows, key, fmt_label, excess=False):
+    """One curve per value of KEY against the ratio (log axis), error bars of one standard error,
+    markers hollow where the case is not steady. excess: mu/mu0 - 1 instead of mu/mu0, for a log
+    axis: points with mu/mu0 <= 1 cannot be shown there and are left out (the table beside the
+    figure has every point), and lower bars stop short of 0."""
     groups = {}
     for r in finished(rows):
         groups.setdefault(num(r, key), []).append(r)
     for g in sorted(groups):
         rs = sorted(groups[g], key=lambda r: num(r, "ratio"))
+        if excess:
+            rs = [r for r in rs if num(r, "mu_ratio") > 1]
+            if not rs:
+                continue
         x = [num(r, "ratio") for r in rs]
-        y = [num(r, "mu_ratio") for r in rs]
+        y = [num(r, "mu_ratio") - (1 if excess else 0) for r in rs]
         e = [num(r, "mu_ratio_stderr") for r in rs]
-        line = ax.errorbar(x, y, yerr=e, fmt="-", capsize=3, label=fmt_label(g, rs))
-        color = line[0].get_color()
-        for r, xi, yi in zip(rs, x, y):
-            steady = r["steady"] == "1"
-            ax.plot([xi], [yi], "o", color=color, mfc=color if steady else "white", ms=5)
-    ax.axhline(1.0, color="0.5", lw=0.8)
-    ax.axvline(3e-3, color="0.5", ls=":", lw=0.8)
-    ax.set_xscale("log")
-    ax.set_xlabel("nu0 * gamma_dot / K")
-    ax.set_ylabel("mu / mu0")
-    ax.legend(fontsize=8)
-
-
-def excess_plot(ax, rows, key, fmt_label):
-    """mu/mu0 - 1 on log-log axes, so that differences of a few 1e-4 near the Newtonian limit,
-    invisible on a linear axis, can be read. Points with mu/mu0 <= 1 cannot be shown there and
-    are left out (the table beside the figure has every point)."""
-    groups = {}
-    for r in finished(rows):
-        groups.setdefault(num(r, key), []).append(r)
-    for g in sorted(groups):
-        rs = [r for r in sorted(groups[g], key=lambda r: num(r, "ratio")) if num(r, "mu_ratio") > 1]
-        if not rs:
-            continue
-        x = [num(r, "ratio") for r in rs]
-        y = [num(r, "mu_ratio") - 1 for r in rs]
-        e = [num(r, "mu_ratio_stderr") for r in rs]
-        lower = [min(ei, 0.9 * yi) for ei, yi in zip(e, y)]  # a log axis cannot show a bar through 0
-        line = ax.errorbar(x, y, yerr=[lower, e], fmt="-", capsize=3, label=fmt_label(g, groups[g]))
+        yerr = [[min(ei, 0.9 * yi) for ei, yi in zip(e, y)], e] if excess else e
+        line = ax.errorbar(x, y, yerr=yerr, fmt="-", capsize=3, label=fmt_label(g, groups[g]))
         color = line[0].get_color()
         for r, xi, yi in zip(rs, x, y):
             ax.plot([xi], [yi], "o", color=color, mfc=color if r["steady"] == "1" else "white", ms=5)
     ax.axvline(3e-3, color="0.5", ls=":", lw=0.8)
-    ax.axhline(TOLERANCE, color="0.5", ls="--", lw=0.8)
     ax.set_xscale("log")
-    ax.set_yscale("log")
     ax.set_xlabel("nu0 * gamma_dot / K")
-    ax.set_ylabel(f"mu / mu0 - 1  (dashed: {TOLERANCE:.0%})")
     ax.legend(fontsize=8)
+
+
+def mu_plot(ax, rows, key, fmt_label):
+    draw_curves(ax, rows, key, fmt_label)
+    ax.axhline(1.0, color="0.5", lw=0.8)
+    ax.set_ylabel("mu / mu0")
+
+
+def excess_plot(ax, rows, key, fmt_label):
+    """mu/mu0 - 1 on log-log axes, so that differences of a few 1e-4 near the Newtonian limit,
+    invisible on a linear axis, can be read."""
+    draw_curves(ax, rows, key, fmt_label, excess=True)
+    ax.axhline(TOLERANCE, color="0.5", ls="--", lw=0.8)
+    ax.set_yscale("log")
+    ax.set_ylabel(f"mu / mu0 - 1  (dashed: {TOLERANCE:.0%})")
 
 
 def power_law_lines(rows, key, name):
