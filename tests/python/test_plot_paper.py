@@ -59,7 +59,6 @@ class PowerLawFit(unittest.TestCase):
         self.assertEqual(fits[0][1], "2")
         self.assertEqual(fits[0][2], "-")
 
-
     def test_points_at_one_ratio_only_give_no_fit_instead_of_a_crash(self):
         rows = [row(4e-4, 1.4 + 0.01 * k, n=n) for k, n in enumerate((760, 1710, 3080))]
         fits = table_rows(plot_paper.power_law_lines(rows, "n", "n"), "| n |")
