@@ -7,10 +7,7 @@
 namespace sphlab_cli {
 
 sph::CaseConfig load_case(const std::string& file, const std::vector<std::string>& overrides) {
-  sph::CaseConfig config = file.empty() ? sph::CaseConfig{} : sph::load_case_file(file);
-  for (const auto& assignment : overrides) sph::apply_override(config, assignment);
-  sph::validate_case(config, file.empty() ? std::string("built-in default case with --set overrides") : file);
-  return config;
+  return sph::load_case(file, overrides);
 }
 
 void set_threads(int threads) {

@@ -79,14 +79,14 @@ TEST_P(Determinism, VectorisedLoopsMatchThePairTermsOfTheObservers) {
   const sph::Particles& p = sim.particles();
   std::visit(
       [&](const auto& kernel) {
-        const auto terms = sph::make_pair_terms(sim, kernel, sim.time());
+        const auto terms = sph::make_pair_terms(sim, kernel);
         const double rc2 = sim.resolution().cutoff * sim.resolution().cutoff;
         for (std::size_t i = 0; i < sim.neighbors().n_centres(); ++i) {
           // Eq. (4) summed directly over the full list: the same terms in another order, so
           // equal within a few ulp of the sum (1e-13 relative).
           double w = kernel.W(0.0);
           for (const auto j : sim.neighbors().neighbors_of(i)) {
-            const double dx = p.x[i] - p.x[j], dy = sim.periodic().minimum_image(p.y[i] - p.y[j]);
+            const double dx = sim.box().minimum_image_x(p.x[i] - p.x[j]), dy = sim.box().minimum_image_y(p.y[i] - p.y[j]);
             if (dx * dx + dy * dy < rc2) w += kernel.W(std::sqrt(dx * dx + dy * dy));
           }
           ASSERT_NEAR(p.rho[i], p.mass * w, 1e-13 * p.rho[i]) << "particle " << i;

@@ -28,12 +28,12 @@ sph::Particles random_particles(std::size_t n, double width, double H, std::uint
 }
 
 /// Pairs (by id) within radius, brute force with the minimum image in y.
-std::set<std::pair<int, int>> brute_force(const sph::Particles& p, double radius, const sph::PeriodicY& py) {
+std::set<std::pair<int, int>> brute_force(const sph::Particles& p, double radius, const sph::Box& py) {
   std::set<std::pair<int, int>> pairs;
   for (std::size_t i = 0; i < p.size(); ++i)
     for (std::size_t j = 0; j < p.size(); ++j) {
       if (i == j) continue;
-      const double dx = p.x[i] - p.x[j], dy = py.minimum_image(p.y[i] - p.y[j]);
+      const double dx = p.x[i] - p.x[j], dy = py.minimum_image_y(p.y[i] - p.y[j]);
       if (dx * dx + dy * dy < radius * radius) pairs.insert({p.id[i], p.id[j]});
     }
   return pairs;
@@ -43,7 +43,7 @@ std::set<std::pair<int, int>> from_list(const sph::Particles& p, const sph::Verl
   std::set<std::pair<int, int>> pairs;
   for (std::size_t i = 0; i < list.n_centres(); ++i)
     for (const auto j : list.neighbors_of(i)) {
-      const double dx = p.x[i] - p.x[j], dy = list.periodic().minimum_image(p.y[i] - p.y[j]);
+      const double dx = p.x[i] - p.x[j], dy = list.box().minimum_image_y(p.y[i] - p.y[j]);
       if (dx * dx + dy * dy < radius * radius) pairs.insert({p.id[i], p.id[j]});
     }
   return pairs;
@@ -60,9 +60,9 @@ std::vector<std::size_t> rows_of(const sph::VerletList& list, std::size_t n) {
 }
 
 TEST(VerletList, FindsExactlyTheBruteForcePairsWithPeriodicWrap) {
-  const sph::PeriodicY py{6.0};
-  sph::Particles p = random_particles(600, 4.0, py.length, 7);
-  sph::VerletList list(1.0, 0.2, py, p.size());
+  const sph::Box py = sph::Box::periodic_in_y(6.0);
+  sph::Particles p = random_particles(600, 4.0, py.ly, 7);
+  sph::VerletList list(1.0, 0.2, py, p.size(), sph::RebuildPolicy::shear_fit);
   list.rebuild(p);
   // Within r_c + skin the list holds every pair; filtered to r_c it equals brute force.
   EXPECT_EQ(from_list(p, list, 1.2), brute_force(p, 1.2, py));
@@ -75,11 +75,11 @@ TEST(VerletList, FindsExactlyTheBruteForcePairsWithPeriodicWrap) {
 }
 
 TEST(VerletList, HalfListsHoldEachPairOnceOwnedByTheLowerRow) {
-  const sph::PeriodicY py{6.0};
-  sph::Particles p = random_particles(500, 4.0, py.length, 21);
+  const sph::Box py = sph::Box::periodic_in_y(6.0);
+  sph::Particles p = random_particles(500, 4.0, py.ly, 21);
   p.n_fluid = 400;  // the rest are boundary particles: each list has a fluid and a boundary part
-  for (std::size_t i = 400; i < 500; ++i) p.kind[i] = sph::ParticleKind::right_wall;
-  sph::VerletList list(1.0, 0.2, py, p.size());
+  for (std::size_t i = 400; i < 500; ++i) p.wall[i] = 1;
+  sph::VerletList list(1.0, 0.2, py, p.size(), sph::RebuildPolicy::shear_fit);
   list.rebuild(p);
   ASSERT_EQ(list.n_rows(), 4u);  // floor(6 / 1.2) = 5 rows, made even
   const std::vector<std::size_t> row = rows_of(list, p.size());
@@ -109,11 +109,11 @@ TEST(VerletList, HalfListsHoldEachPairOnceOwnedByTheLowerRow) {
 
 TEST(VerletList, LeavesOutPairsAmongNonCentres) {
   // Boundary particles that need no density (n_centres = n_fluid) list no pairs among themselves.
-  const sph::PeriodicY py{6.0};
-  sph::Particles p = random_particles(300, 3.0, py.length, 4);
+  const sph::Box py = sph::Box::periodic_in_y(6.0);
+  sph::Particles p = random_particles(300, 3.0, py.ly, 4);
   p.n_fluid = 200;
-  for (std::size_t i = 200; i < 300; ++i) p.kind[i] = sph::ParticleKind::left_wall;
-  sph::VerletList list(1.0, 0.1, py, 200);
+  for (std::size_t i = 200; i < 300; ++i) p.wall[i] = 0;
+  sph::VerletList list(1.0, 0.1, py, 200, sph::RebuildPolicy::shear_fit);
   list.rebuild(p);
   std::size_t fluid_pairs = 0;
   for (std::size_t i = 0; i < p.size(); ++i)
@@ -133,9 +133,9 @@ TEST(VerletList, LeavesOutPairsAmongNonCentres) {
 }
 
 TEST(VerletList, ListsAreSortedAndKeepPairsWithinCutoffWhileParticlesMoveLessThanHalfTheSkin) {
-  const sph::PeriodicY py{6.0};
-  sph::Particles p = random_particles(500, 5.0, py.length, 11);
-  sph::VerletList list(1.0, 0.2, py, p.size());
+  const sph::Box py = sph::Box::periodic_in_y(6.0);
+  sph::Particles p = random_particles(500, 5.0, py.ly, 11);
+  sph::VerletList list(1.0, 0.2, py, p.size(), sph::RebuildPolicy::shear_fit);
   list.rebuild(p);
   for (std::size_t i = 0; i < p.size(); ++i) {
     const auto n = list.neighbors_of(i);
@@ -148,7 +148,7 @@ TEST(VerletList, ListsAreSortedAndKeepPairsWithinCutoffWhileParticlesMoveLessTha
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double a = angle(rng);
     p.x[i] += 0.099 * std::cos(a);
-    p.y[i] = py.wrap(p.y[i] + 0.099 * std::sin(a));
+    p.y[i] = py.wrap_y(p.y[i] + 0.099 * std::sin(a));
   }
   EXPECT_FALSE(list.needs_rebuild(p));
   EXPECT_EQ(from_list(p, list, 1.0), brute_force(p, 1.0, py));
@@ -157,30 +157,30 @@ TEST(VerletList, ListsAreSortedAndKeepPairsWithinCutoffWhileParticlesMoveLessTha
 }
 
 /// Largest displacement of any particle between two states (minimum image in y).
-double max_displacement(const sph::Particles& a, const sph::Particles& b, const sph::PeriodicY& py) {
+double max_displacement(const sph::Particles& a, const sph::Particles& b, const sph::Box& py) {
   double d = 0.0;
   for (std::size_t i = 0; i < a.size(); ++i)
-    d = std::max(d, std::hypot(a.x[i] - b.x[i], py.minimum_image(a.y[i] - b.y[i])));
+    d = std::max(d, std::hypot(a.x[i] - b.x[i], py.minimum_image_y(a.y[i] - b.y[i])));
   return d;
 }
 
 TEST(VerletList, ShearMovesFarWithoutARebuildAndTheListsStayComplete) {
   // Plane shear, d = (0, g x t): particles move far more than skin/2, but neighbours move
   // together; the fitted bound (2 |d - u(x)| + |G| r_c) stays below the skin while g t r_c < skin.
-  const sph::PeriodicY py{6.0};
-  sph::Particles p = random_particles(600, 8.0, py.length, 5);
-  sph::VerletList list(1.0, 0.2, py, p.size());
+  const sph::Box py = sph::Box::periodic_in_y(6.0);
+  sph::Particles p = random_particles(600, 8.0, py.ly, 5);
+  sph::VerletList list(1.0, 0.2, py, p.size(), sph::RebuildPolicy::shear_fit);
   list.rebuild(p);
   const sph::Particles start = p;
   const double g = 0.01;  // per step: after 15 steps |G| r_c = 0.15 < 0.2
   for (int step = 1; step <= 15; ++step) {
-    for (std::size_t i = 0; i < p.size(); ++i) p.y[i] = py.wrap(start.y[i] + g * step * start.x[i]);
+    for (std::size_t i = 0; i < p.size(); ++i) p.y[i] = py.wrap_y(start.y[i] + g * step * start.x[i]);
     EXPECT_FALSE(list.needs_rebuild(p)) << "step " << step;
   }
   EXPECT_GT(max_displacement(p, start, py), 1.0);  // five times the skin
   EXPECT_EQ(from_list(p, list, 1.0), brute_force(p, 1.0, py));
   // Twice the shear the skin allows does need a rebuild.
-  for (std::size_t i = 0; i < p.size(); ++i) p.y[i] = py.wrap(start.y[i] + 0.4 * start.x[i]);
+  for (std::size_t i = 0; i < p.size(); ++i) p.y[i] = py.wrap_y(start.y[i] + 0.4 * start.x[i]);
   EXPECT_TRUE(list.needs_rebuild(p));
 }
 
@@ -188,34 +188,34 @@ TEST(VerletList, MovingWallDragsItsFluidWithoutARebuild) {
   // Couette flow: the wall at x in [4, 5) moves by s, the fluid (x in [0, 4)) by s x / 4. The
   // wall moves a full skin, but it keeps its particles' pairs, and the fluid within reach of it
   // (x > 2.8) lags by at most 0.3 s.
-  const sph::PeriodicY py{6.0};
-  sph::Particles p = random_particles(400, 4.0, py.length, 8);
+  const sph::Box py = sph::Box::periodic_in_y(6.0);
+  sph::Particles p = random_particles(400, 4.0, py.ly, 8);
   p.n_fluid = 300;
   for (std::size_t i = 300; i < 400; ++i) {
-    p.kind[i] = sph::ParticleKind::right_wall;
+    p.wall[i] = 1;
     p.x[i] = 4.0 + 1.0 * static_cast<double>(i - 300) / 100.0;
   }
-  sph::VerletList list(1.0, 0.2, py, p.size());
+  sph::VerletList list(1.0, 0.2, py, p.size(), sph::RebuildPolicy::shear_fit);
   list.rebuild(p);
   const sph::Particles start = p;
   for (int step = 1; step <= 20; ++step) {
     const double s = 0.01 * step;
-    for (std::size_t i = 0; i < 300; ++i) p.y[i] = py.wrap(start.y[i] + s * start.x[i] / 4.0);
-    for (std::size_t i = 300; i < 400; ++i) p.y[i] = py.wrap(start.y[i] + s);
+    for (std::size_t i = 0; i < 300; ++i) p.y[i] = py.wrap_y(start.y[i] + s * start.x[i] / 4.0);
+    for (std::size_t i = 300; i < 400; ++i) p.y[i] = py.wrap_y(start.y[i] + s);
     EXPECT_FALSE(list.needs_rebuild(p)) << "step " << step;
   }
   EXPECT_NEAR(max_displacement(p, start, py), 0.2, 1e-12);  // the skin: the plain test (skin/2) fails
   EXPECT_EQ(from_list(p, list, 1.0), brute_force(p, 1.0, py));
   // The wall alone moving, the fluid at rest: its pairs with the fluid change, rebuild.
   p = start;
-  for (std::size_t i = 300; i < 400; ++i) p.y[i] = py.wrap(start.y[i] + 0.3);
+  for (std::size_t i = 300; i < 400; ++i) p.y[i] = py.wrap_y(start.y[i] + 0.3);
   EXPECT_TRUE(list.needs_rebuild(p));
 }
 
 TEST(VerletList, NaNPositionForcesARebuild) {
-  const sph::PeriodicY py{6.0};
-  sph::Particles p = random_particles(50, 3.0, py.length, 5);
-  sph::VerletList list(1.0, 0.2, py, p.size());
+  const sph::Box py = sph::Box::periodic_in_y(6.0);
+  sph::Particles p = random_particles(50, 3.0, py.ly, 5);
+  sph::VerletList list(1.0, 0.2, py, p.size(), sph::RebuildPolicy::shear_fit);
   list.rebuild(p);
   p.x[3] = std::nan("");
   EXPECT_TRUE(list.needs_rebuild(p));
@@ -223,12 +223,12 @@ TEST(VerletList, NaNPositionForcesARebuild) {
 }
 
 TEST(VerletList, ResortKeepsFluidFirstAndIdsStable) {
-  const sph::PeriodicY py{6.0};
-  sph::Particles p = random_particles(300, 4.0, py.length, 9);
+  const sph::Box py = sph::Box::periodic_in_y(6.0);
+  sph::Particles p = random_particles(300, 4.0, py.ly, 9);
   p.n_fluid = 200;
-  for (std::size_t i = 200; i < 300; ++i) p.kind[i] = sph::ParticleKind::right_wall;
+  for (std::size_t i = 200; i < 300; ++i) p.wall[i] = 1;
   const auto before = p;
-  sph::VerletList list(1.0, 0.1, py, p.size());
+  sph::VerletList list(1.0, 0.1, py, p.size(), sph::RebuildPolicy::shear_fit);
   list.rebuild(p);
   for (std::size_t i = 0; i < p.size(); ++i) {
     const auto k = static_cast<std::size_t>(p.id[i]);
@@ -239,9 +239,9 @@ TEST(VerletList, ResortKeepsFluidFirstAndIdsStable) {
 
 TEST(VerletList, ShortChannelUsesOneRow) {
   // H < 4 search radii: one row, pairs owned by the lower index; still exactly brute force.
-  const sph::PeriodicY py{3.0};
-  sph::Particles p = random_particles(200, 3.0, py.length, 13);
-  sph::VerletList list(1.0, 0.2, py, p.size());
+  const sph::Box py = sph::Box::periodic_in_y(3.0);
+  sph::Particles p = random_particles(200, 3.0, py.ly, 13);
+  sph::VerletList list(1.0, 0.2, py, p.size(), sph::RebuildPolicy::shear_fit);
   list.rebuild(p);
   EXPECT_EQ(list.n_rows(), 1u);
   EXPECT_EQ(from_list(p, list, 1.0), brute_force(p, 1.0, py));

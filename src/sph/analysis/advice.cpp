@@ -5,15 +5,19 @@
 
 #include "sph/kernels/kernel.hpp"
 #include "sph/particles/couette_lattice.hpp"
+#include "sph/scenes/scene.hpp"
 
 namespace sph {
 
 Advice advise(const CaseConfig& c) {
   Advice a{};
-  const double L = c.domain.width, nu = c.fluid.viscosity, K = c.fluid.stiffness;
-  a.shear_rate = std::abs(c.walls.right_velocity - c.walls.left_velocity) / L;
+  const double nu = c.fluid.viscosity, K = c.fluid.stiffness;
+  // The scene's characteristic shear rate, velocity and length (scenes/scene.hpp).
+  const FlowScales scales = flow_scales(c);
+  const double L = scales.length;
+  a.shear_rate = scales.shear_rate;
   a.ratio = nu * a.shear_rate / K;
-  a.v_max = std::max(std::abs(c.walls.left_velocity), std::abs(c.walls.right_velocity));
+  a.v_max = scales.velocity;
   a.mach = a.v_max / std::sqrt(K);
   a.density_fluctuation = a.mach * a.mach;
   a.reynolds = a.v_max * L / nu;
@@ -25,7 +29,9 @@ Advice advise(const CaseConfig& c) {
   a.dt = c.time.dt;
   a.newtonian = a.ratio > newtonian_ratio_threshold;
   if (a.shear_rate == 0.0)
-    a.verdict = "no shear (walls at the same velocity): nu0*gamma_dot/K = 0, the elastic effect dominates completely";
+    a.verdict = c.scene.type == SceneType::couette
+                    ? "no shear (walls at the same velocity): nu0*gamma_dot/K = 0, the elastic effect dominates completely"
+                    : "no shear (nothing drives the flow): nu0*gamma_dot/K = 0, the elastic effect dominates completely";
   else if (a.newtonian)
     a.verdict = fmt::format("Newtonian regime: nu0*gamma_dot/K = {:.4g} > {:.0e}; expect mu/mu0 close to 1", a.ratio,
                             newtonian_ratio_threshold);

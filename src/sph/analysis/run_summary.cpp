@@ -8,8 +8,6 @@
 
 namespace sph {
 
-namespace {
-
 /// Mean and block-averaged error of a column over the window's rows, NaN-free.
 nlohmann::json averaged(const CsvTable& table, const std::string& column, const AveragingWindow& w) {
   const std::vector<double> all = table.column(column);
@@ -24,11 +22,14 @@ nlohmann::json averaged(const CsvTable& table, const std::string& column, const 
   return j;
 }
 
-}  // namespace
+nlohmann::json window_json(const AveragingWindow& w) {
+  return {{"t_begin", w.t_begin}, {"t_end", w.t_end}, {"rows", w.rows}, {"steady", w.steady},
+          {"method", w.method}, {"reason", w.reason}};
+}
 
-AveragingWindow averaging_window(const CaseConfig& config, const CsvTable& table) {
+AveragingWindow averaging_window(const CaseConfig& config, const CsvTable& table, const std::string& column) {
   AveragingWindow w;
-  const std::vector<double> t = table.column("t"), mu = table.column("mu_ratio");
+  const std::vector<double> t = table.column("t"), mu = table.column(column);
   if (t.empty()) return w;
   // Candidates: the wall at its final velocity and mu defined.
   std::size_t first = 0;
@@ -71,8 +72,7 @@ nlohmann::json summarize_timeseries(const CaseConfig& config, const CsvTable& ta
   const AveragingWindow w = averaging_window(config, table);
   nlohmann::json ev = averaged(table, "mu_ratio", w);
   if (ev.is_null()) ev = nlohmann::json::object();
-  ev["window"] = {{"t_begin", w.t_begin}, {"t_end", w.t_end}, {"rows", w.rows}, {"steady", w.steady},
-                  {"method", w.method}, {"reason", w.reason}};
+  ev["window"] = window_json(w);
   ev["unit"] = "mu/mu0";
   s["effective_viscosity"] = ev;
   s["steady"] = w.steady;

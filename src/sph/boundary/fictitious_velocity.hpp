@@ -2,10 +2,11 @@
 // No-slip walls of boundary particles (section 1.2). When fluid particle i meets boundary
 // particle j, j carries the fictitious velocity of eq. (8),
 //   v_j = V + (d_j/d_i)(V - v_i),
-// extrapolating the fluid's velocity linearly through the wall plane. Morris et al. (1997)
-// cap the factor 1 + d_j/d_i at beta_max (1.5 there) so that a fluid particle very close to
-// the wall does not feel an unbounded velocity difference; the paper's eq. (8) has no cap
-// (beta_max = infinity, the default).
+// extrapolating the fluid's velocity linearly through the wall plane (d_i, d_j the distances
+// of i and j from j's wall plane, boundary/wall.hpp). Morris et al. (1997) cap the factor
+// 1 + d_j/d_i at beta_max (1.5 there) so that a fluid particle very close to the wall does not
+// feel an unbounded velocity difference; the paper's eq. (8) has no cap (beta_max = infinity,
+// the default).
 #include <algorithm>
 
 #include "sph/core/vec2.hpp"
@@ -13,8 +14,13 @@
 namespace sph {
 
 /// beta = min(beta_max, 1 + d_j/d_i): then v_i - v_j = beta (v_i - V).
-inline double no_slip_factor(double d_i, double d_j, double beta_max) {
+[[gnu::always_inline]] inline double no_slip_factor(double d_i, double d_j, double beta_max) {
   return std::min(beta_max, 1.0 + d_j / d_i);
+}
+
+/// One component of v_i - v_j under eq. (8): beta (v_i - V).
+[[gnu::always_inline]] inline double no_slip_relative_velocity(double beta, double v_i, double v_wall) {
+  return beta * (v_i - v_wall);
 }
 
 /// Eq. (8) with the cap: the velocity boundary particle j carries for fluid particle i.

@@ -45,12 +45,25 @@ constexpr std::array lattice_words{
     EnumWord<LatticePlacement>{LatticePlacement::centred, "centred"},
 };
 
+constexpr std::array scene_words{
+    EnumWord<SceneType>{SceneType::couette, "couette"},
+    EnumWord<SceneType>{SceneType::poiseuille, "poiseuille"},
+    EnumWord<SceneType>{SceneType::taylor_green, "taylor_green"},
+    EnumWord<SceneType>{SceneType::cavity, "cavity"},
+};
+constexpr std::array lattice_type_words{
+    EnumWord<LatticeType>{LatticeType::hexagonal, "hexagonal"},
+    EnumWord<LatticeType>{LatticeType::square, "square"},
+};
+
 // Picks an enum's word array by type, for the generic word_key builder below.
 constexpr const auto& words_for(std::type_identity<KernelType>) { return kernel_words; }
 constexpr const auto& words_for(std::type_identity<EosType>) { return eos_words; }
 constexpr const auto& words_for(std::type_identity<IntegratorType>) { return integrator_words; }
 constexpr const auto& words_for(std::type_identity<WallPressure>) { return wall_pressure_words; }
 constexpr const auto& words_for(std::type_identity<LatticePlacement>) { return lattice_words; }
+constexpr const auto& words_for(std::type_identity<SceneType>) { return scene_words; }
+constexpr const auto& words_for(std::type_identity<LatticeType>) { return lattice_type_words; }
 
 template <class E>
 std::string_view word_of(E value) {
@@ -149,10 +162,19 @@ CaseKey word_key(const char* name, Ref ref, std::string description) {
 // time 5e-3 s (so that nu0 = 1), all at the reference spacing.
 std::vector<CaseKey> make_case_keys() {
   return {
+      word_key(SPH_KEY(scene.type),
+               "the flow: plane Couette (the paper's), body-force Poiseuille channel, doubly periodic "
+               "Taylor-Green vortex, lid-driven square cavity; a case starts from its scene's defaults"),
+      number_key(SPH_KEY(scene.velocity), "length/time", finite,
+                 "U: the Taylor-Green amplitude or the cavity lid speed (+x); unused by couette and poiseuille"),
+      word_key(SPH_KEY(scene.lattice),
+               "initial lattice: hexagonal (the paper's; couette, poiseuille) or square"),
       number_key(SPH_KEY(domain.width), "length", positive,
-                 "L, wall-to-wall distance (x); at least 4 spacings"),
+                 "L, box size in x: wall-to-wall distance (couette, poiseuille) or the side of the "
+                 "square (taylor_green, cavity); at least 4 spacings"),
       number_key(SPH_KEY(domain.length), "length", positive,
-                 "H, periodic length (y); a whole multiple of domain.spacing"),
+                 "H, box size in y: periodic length (couette, poiseuille; a whole multiple of "
+                 "domain.spacing) or the side of the square (taylor_green, cavity: equal to domain.width)"),
       number_key(SPH_KEY(domain.spacing), "length", positive,
                  "a, initial hexagonal-lattice spacing (the resolution parameter)"),
       number_key(SPH_KEY(domain.reference_spacing), "length", positive,
@@ -264,6 +286,8 @@ std::string_view to_string(EosType value) { return word_of(value); }
 std::string_view to_string(IntegratorType value) { return word_of(value); }
 std::string_view to_string(WallPressure value) { return word_of(value); }
 std::string_view to_string(LatticePlacement value) { return word_of(value); }
+std::string_view to_string(SceneType value) { return word_of(value); }
+std::string_view to_string(LatticeType value) { return word_of(value); }
 
 std::optional<KernelType> parse_kernel_type(std::string_view w) { return value_of<KernelType>(w); }
 std::optional<EosType> parse_eos_type(std::string_view w) { return value_of<EosType>(w); }
@@ -273,6 +297,8 @@ std::optional<IntegratorType> parse_integrator_type(std::string_view w) {
 std::optional<WallPressure> parse_wall_pressure(std::string_view w) {
   return value_of<WallPressure>(w);
 }
+std::optional<SceneType> scene_type_of_word(std::string_view w) { return value_of<SceneType>(w); }
+std::optional<LatticeType> parse_lattice_type(std::string_view w) { return value_of<LatticeType>(w); }
 std::optional<LatticePlacement> parse_lattice_placement(std::string_view w) {
   return value_of<LatticePlacement>(w);
 }

@@ -25,6 +25,8 @@ std::string_view to_string(EosType value);
 std::string_view to_string(IntegratorType value);
 std::string_view to_string(WallPressure value);
 std::string_view to_string(LatticePlacement value);
+std::string_view to_string(SceneType value);
+std::string_view to_string(LatticeType value);
 
 /// The enum value a case-file word names, or nothing if the word is not one of its words.
 std::optional<KernelType> parse_kernel_type(std::string_view word);
@@ -32,6 +34,8 @@ std::optional<EosType> parse_eos_type(std::string_view word);
 std::optional<IntegratorType> parse_integrator_type(std::string_view word);
 std::optional<WallPressure> parse_wall_pressure(std::string_view word);
 std::optional<LatticePlacement> parse_lattice_placement(std::string_view word);
+std::optional<SceneType> scene_type_of_word(std::string_view word);
+std::optional<LatticeType> parse_lattice_type(std::string_view word);
 
 // ---- the key table ----
 

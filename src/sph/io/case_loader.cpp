@@ -16,6 +16,7 @@
 #include "sph/core/error.hpp"
 #include "sph/io/case_keys.hpp"
 #include "sph/io/did_you_mean.hpp"
+#include "sph/scenes/scene_defaults.hpp"
 
 namespace sph {
 namespace {
@@ -243,6 +244,11 @@ std::string key_text(std::string_view name, const CaseConfig& config, const Orig
   return text;
 }
 
+/// The scenes on a square box of side domain.width with a square lattice.
+bool square_box(const CaseConfig& c) {
+  return c.scene.type == SceneType::taylor_green || c.scene.type == SceneType::cavity;
+}
+
 struct CrossCheck {
   std::array<std::string_view, 2> keys;  ///< the first is the one the message points at
   std::function<std::optional<std::string>(const CaseConfig&, const Origins*)> problem;
@@ -269,6 +275,55 @@ const std::vector<CrossCheck>& cross_checks() {
              "{} must be a whole multiple of {} (within 1e-9 relative) so that the lattice is "
              "periodic in y; the ratio is {}",
              key_text("domain.length", c, o), key_text("domain.spacing", c, o), columns);
+       }},
+      // ---- the scenes (scenes/*.cpp) ----
+      {{"scene.lattice", "scene.type"},
+       [](const CaseConfig& c, const Origins* o) -> std::optional<std::string> {
+         if (!square_box(c) || c.scene.lattice == LatticeType::square) return std::nullopt;
+         return fmt::format("{} needs {} = \"square\" (a hexagonal lattice does not tile the square box)",
+                            key_text("scene.type", c, o), key_text("scene.lattice", c, o));
+       }},
+      {{"domain.length", "domain.width"},
+       [](const CaseConfig& c, const Origins* o) -> std::optional<std::string> {
+         if (!square_box(c) || std::abs(c.domain.length - c.domain.width) <= 1e-12 * c.domain.width)
+           return std::nullopt;
+         return fmt::format("{} is a square: {} must equal {}", key_text("scene.type", c, o),
+                            key_text("domain.length", c, o), key_text("domain.width", c, o));
+       }},
+      {{"domain.width", "domain.spacing"},
+       [](const CaseConfig& c, const Origins* o) -> std::optional<std::string> {
+         if (!square_box(c)) return std::nullopt;
+         const double n = c.domain.width / c.domain.spacing, whole = std::round(n);
+         if (whole >= 4.0 && std::abs(n - whole) <= 1e-9 * whole) return std::nullopt;
+         return fmt::format("{}: {} must be a whole multiple (at least 4) of {}; the ratio is {}",
+                            key_text("scene.type", c, o), key_text("domain.width", c, o),
+                            key_text("domain.spacing", c, o), n);
+       }},
+      {{"walls.right_velocity", "walls.left_velocity"},
+       [](const CaseConfig& c, const Origins* o) -> std::optional<std::string> {
+         if (c.scene.type == SceneType::couette || (c.walls.left_velocity == 0.0 && c.walls.right_velocity == 0.0))
+           return std::nullopt;
+         const char* what = c.scene.type == SceneType::taylor_green ? "has no walls"
+                            : c.scene.type == SceneType::cavity     ? "moves its lid with scene.velocity"
+                                                                    : "has resting walls (couette has moving ones)";
+         return fmt::format("{} {}: {} and {} must be 0", key_text("scene.type", c, o), what,
+                            key_text("walls.left_velocity", c, o), key_text("walls.right_velocity", c, o));
+       }},
+      {{"fluid.body_force", "scene.type"},
+       [](const CaseConfig& c, const Origins* o) -> std::optional<std::string> {
+         const auto g = c.fluid.body_force;
+         if (c.scene.type == SceneType::poiseuille && (g[0] != 0.0 || g[1] == 0.0))
+           return fmt::format("{} is driven by a body force along y: {} must be [0, g] with g != 0",
+                              key_text("scene.type", c, o), key_text("fluid.body_force", c, o));
+         if (c.scene.type == SceneType::taylor_green && (g[0] != 0.0 || g[1] != 0.0))
+           return fmt::format("{} is force-free: {} must be [0, 0]", key_text("scene.type", c, o),
+                              key_text("fluid.body_force", c, o));
+         return std::nullopt;
+       }},
+      {{"scene.velocity", "scene.type"},
+       [](const CaseConfig& c, const Origins* o) -> std::optional<std::string> {
+         if (!square_box(c) || c.scene.velocity != 0.0) return std::nullopt;
+         return fmt::format("{} needs a non-zero {}", key_text("scene.type", c, o), key_text("scene.velocity", c, o));
        }},
   };
   return checks;
@@ -311,14 +366,20 @@ bool is_bare_word(std::string_view text) {
 
 }  // namespace
 
-CaseConfig load_case_string(std::string_view toml_text, const std::string& source_name) {
+CaseConfig load_case_string(std::string_view toml_text, const std::string& source_name,
+                            std::optional<SceneType> scene) {
   toml::table root;
   try {
     root = toml::parse(toml_text, std::string_view(source_name));
   } catch (const toml::parse_error& e) {
     fail(source_name, e.source().begin, fmt::format("invalid TOML: {}", e.description()));
   }
-  CaseConfig config;
+  // Start from the defaults of the scene the case names (a bad word is reported below, where
+  // its entry is applied, with the file position).
+  if (!scene)
+    if (const auto word = root["scene"]["type"].value<std::string>())
+      if (const auto type = scene_type_of_word(*word)) scene = *type;
+  CaseConfig config = scene_defaults(scene.value_or(SceneType::couette));
   Origins origins;
   for (const Entry& entry : entries_in_file_order(root)) {
     apply_entry(config, entry, source_name);
@@ -328,13 +389,33 @@ CaseConfig load_case_string(std::string_view toml_text, const std::string& sourc
   return config;
 }
 
-CaseConfig load_case_file(const std::string& path) {
+CaseConfig load_case_file(const std::string& path, std::optional<SceneType> scene) {
   std::ifstream file(path, std::ios::binary);
   if (!file) fail(path, "cannot open the case file");
   std::ostringstream text;
   text << file.rdbuf();
   if (file.bad()) fail(path, "cannot read the case file");
-  return load_case_string(text.str(), path);
+  return load_case_string(text.str(), path, scene);
+}
+
+std::optional<SceneType> scene_named_by(const std::vector<std::string>& overrides) {
+  std::optional<SceneType> scene;
+  for (const std::string& assignment : overrides) {
+    const auto equals = assignment.find('=');
+    if (equals == std::string::npos || trim(std::string_view(assignment).substr(0, equals)) != "scene.type") continue;
+    CaseConfig scratch;
+    apply_override(scratch, assignment);  // reports a bad word as any override does
+    scene = scratch.scene.type;
+  }
+  return scene;
+}
+
+CaseConfig load_case(const std::string& file, const std::vector<std::string>& overrides) {
+  const std::optional<SceneType> scene = scene_named_by(overrides);
+  CaseConfig config = file.empty() ? scene_defaults(scene.value_or(SceneType::couette)) : load_case_file(file, scene);
+  for (const auto& assignment : overrides) apply_override(config, assignment);
+  validate_case(config, file.empty() ? std::string("built-in default case with --set overrides") : file);
+  return config;
 }
 
 void apply_override(CaseConfig& config, std::string_view assignment) {

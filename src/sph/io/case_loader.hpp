@@ -1,12 +1,15 @@
 #pragma once
-// Case files (TOML) in, resolved configs out. A case starts from the defaults of CaseConfig{}
-// (the paper's Fig. 3 case) and a file or --set overrides change some keys. Validation is
+// Case files (TOML) in, resolved configs out. A case starts from the defaults of its scene
+// (scenes/scene_defaults.hpp; couette's are CaseConfig{}, the paper's Fig. 3 case), chosen by
+// scene.type in the file or in a --set override, and a file or --set overrides change some keys. Validation is
 // strict: unknown keys and tables, wrong types and out-of-range values are errors (with a
 // did-you-mean for misspelt names), because a silently ignored typo in a physics parameter
 // costs a long run. The keys themselves live in one table, sph/io/case_keys.hpp;
 // docs/config.md documents them.
+#include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "sph/simulation/case_config.hpp"
 
@@ -16,10 +19,20 @@ namespace sph {
 /// "error: <path>:<line>:<col>: ..." (or "error: <path>: ..." where no position is known)
 /// for the first problem in file order: unreadable file, malformed TOML, unknown key or table,
 /// wrong type, value out of range; then for the cross-key checks of validate_case.
-CaseConfig load_case_file(const std::string& path);
+/// `scene`, when given, is the scene whose defaults the case starts from (a --set scene.type
+/// override); otherwise the file's scene.type, else couette.
+CaseConfig load_case_file(const std::string& path, std::optional<SceneType> scene = std::nullopt);
 
 /// As load_case_file, for TOML text; `source_name` names it in messages.
-CaseConfig load_case_string(std::string_view toml_text, const std::string& source_name);
+CaseConfig load_case_string(std::string_view toml_text, const std::string& source_name,
+                            std::optional<SceneType> scene = std::nullopt);
+
+/// The scene the last `scene.type=...` among the overrides names, if any.
+std::optional<SceneType> scene_named_by(const std::vector<std::string>& overrides);
+
+/// The case of a file (empty: the built-in default of the scene the overrides name) with the
+/// overrides applied, validated: what `sphlab run FILE --set ...` runs.
+CaseConfig load_case(const std::string& file, const std::vector<std::string>& overrides);
 
 /// Applies one `--set key=value` override. The value is read as a TOML value
 /// (`time.dt=0.01`, `fluid.body_force=[0,1e-3]`, `walls.beta_max=inf`,

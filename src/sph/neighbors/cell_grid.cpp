@@ -6,23 +6,46 @@
 
 namespace sph {
 
-CellGrid::CellGrid(double x_min, double x_max, double H, double radius) { reset(x_min, x_max, H, radius); }
+CellGrid::CellGrid(const Box& box, double x_min, double x_max, double y_min, double y_max, double radius) {
+  reset(box, x_min, x_max, y_min, y_max, radius);
+}
 
-void CellGrid::reset(double x_min, double x_max, double H, double radius) {
-  x_min_ = x_min;
-  if (!(radius > 0.0) || !(H >= 2.0 * radius))
-    throw std::invalid_argument("CellGrid: the periodic length must be at least 2 search radii");
-  nx_ = std::max(1, static_cast<int>(std::floor((x_max - x_min) / radius)) + 1);
-  const int rows = static_cast<int>(std::floor(H / radius));
-  ny_ = rows >= 4 ? rows - rows % 2 : 1;
-  // x: cells exactly `radius` wide (the last may stick out); y: H split into ny equal rows.
-  inv_cell_x_ = 1.0 / radius;
-  inv_cell_y_ = static_cast<double>(ny_) / H;
+void CellGrid::reset(const Box& box, double x_min, double x_max, double y_min, double y_max, double radius) {
+  if (!(radius > 0.0)) throw std::invalid_argument("CellGrid: the search radius must be positive");
+  wrap_x_ = box.periodic_x();
+  wrap_y_ = box.periodic_y();
+  if (wrap_x_) {
+    if (!(box.lx >= 2.0 * radius))
+      throw std::invalid_argument("CellGrid: the periodic length in x must be at least 2 search radii");
+    const int columns = static_cast<int>(std::floor(box.lx / radius));
+    x_min_ = 0.0;
+    nx_ = columns >= 3 ? columns : 1;
+    inv_cell_x_ = static_cast<double>(nx_) / box.lx;
+  } else {
+    // Cells exactly `radius` wide (the last may stick out).
+    x_min_ = x_min;
+    nx_ = std::max(1, static_cast<int>(std::floor((x_max - x_min) / radius)) + 1);
+    inv_cell_x_ = 1.0 / radius;
+  }
+  if (wrap_y_) {
+    if (!(box.ly >= 2.0 * radius))
+      throw std::invalid_argument("CellGrid: the periodic length must be at least 2 search radii");
+    // The period split into ny equal rows.
+    const int rows = static_cast<int>(std::floor(box.ly / radius));
+    y_min_ = 0.0;
+    ny_ = rows >= 4 ? rows - rows % 2 : 1;
+    inv_cell_y_ = static_cast<double>(ny_) / box.ly;
+  } else {
+    const int rows = std::max(1, static_cast<int>(std::floor((y_max - y_min) / radius)) + 1);
+    y_min_ = y_min;
+    ny_ = rows == 1 ? 1 : rows + rows % 2;
+    inv_cell_y_ = 1.0 / radius;
+  }
 }
 
 int CellGrid::cell_of(double x, double y) const {
   const int cx = std::clamp(static_cast<int>((x - x_min_) * inv_cell_x_), 0, nx_ - 1);
-  const int cy = std::clamp(static_cast<int>(y * inv_cell_y_), 0, ny_ - 1);
+  const int cy = std::clamp(static_cast<int>((y - y_min_) * inv_cell_y_), 0, ny_ - 1);
   return cell_index(cx, cy);
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <stdexcept>
 
 namespace sph {
 
@@ -18,9 +19,12 @@ struct VerletList::FullView {
   std::vector<std::int32_t> indices;
 };
 
-VerletList::VerletList(double cutoff, double skin, PeriodicY periodic, std::size_t n_centres)
-    : cutoff_(cutoff), skin_(skin), radius_(cutoff + skin), periodic_(periodic), n_centres_(n_centres),
-      full_(std::make_unique<FullView>()) {}
+VerletList::VerletList(double cutoff, double skin, Box box, std::size_t n_centres, RebuildPolicy policy)
+    : cutoff_(cutoff), skin_(skin), radius_(cutoff + skin), box_(box), policy_(policy), n_centres_(n_centres),
+      full_(std::make_unique<FullView>()) {
+  if (policy == RebuildPolicy::shear_fit && box.periodicity != Periodicity::y)
+    throw std::invalid_argument("VerletList: the shear-fit rebuild bound needs a box periodic in y only");
+}
 VerletList::~VerletList() = default;
 VerletList::VerletList(VerletList&&) noexcept = default;
 VerletList& VerletList::operator=(VerletList&&) noexcept = default;
@@ -30,16 +34,20 @@ VerletList& VerletList::operator=(VerletList&&) noexcept = default;
 
 void VerletList::rebuild(Particles& particles) {
   const auto [x_min, x_max] = std::minmax_element(particles.x.begin(), particles.x.end());
-  grid_.reset(particles.size() ? *x_min : 0.0, particles.size() ? *x_max : 0.0, periodic_.length, radius_);
+  const auto [y_min, y_max] = std::minmax_element(particles.y.begin(), particles.y.end());
+  const bool any = particles.size() > 0;
+  grid_.reset(box_, any ? *x_min : 0.0, any ? *x_max : 0.0, any ? *y_min : 0.0, any ? *y_max : 0.0, radius_);
   sort_by_cell(particles, grid_);
-  build_lists(particles, grid_);
+  std::visit([&](const auto box) { build_lists(particles, grid_, box); }, box_.typed());
   x_built_ = particles.x;
   y_built_ = particles.y;
   representative_ = {-1, -1, -1};
   wall_x_min_.fill(std::numeric_limits<double>::infinity());
   wall_x_max_.fill(-std::numeric_limits<double>::infinity());
-  for (std::size_t j = particles.size(); j-- > particles.n_fluid;) {
-    const auto g = static_cast<std::size_t>(particles.kind[j]);
+  for (std::size_t j = particles.size(); j-- > particles.n_fluid && policy_ == RebuildPolicy::shear_fit;) {
+    const auto g = static_cast<std::size_t>(1 + particles.wall[j]);
+    if (g >= representative_.size())
+      throw std::invalid_argument("VerletList: the shear-fit rebuild bound takes at most two walls");
     representative_[g] = static_cast<std::int32_t>(j);
     wall_x_min_[g] = std::min(wall_x_min_[g], particles.x[j]);
     wall_x_max_[g] = std::max(wall_x_max_[g], particles.x[j]);
@@ -68,45 +76,55 @@ void VerletList::sort_by_cell(Particles& particles, CellGrid& grid) {
   }
 }
 
-void VerletList::build_lists(const Particles& particles, const CellGrid& grid) {
+template <class TypedBox>
+void VerletList::build_lists(const Particles& particles, const CellGrid& grid, const TypedBox box) {
   const std::size_t n = particles.size(), nf = particles.n_fluid;
   const double radius2 = radius_ * radius_;
   const double* x = particles.x.data();
   const double* y = particles.y.data();
-  const PeriodicY periodic = periodic_;
   const std::size_t n_centres = n_centres_;
-  const int ny = grid.ny();
+  const int ny = grid.ny(), nx = grid.nx();
 
   struct Range {
     std::size_t begin, end;
   };
-  // The candidates of owner i (see the header) as up to four index ranges, fluid ones first,
+  // The candidates of owner i (see the header) as up to eight index ranges, fluid ones first,
   // each part in increasing index order: the cells around i's column in its row (only j > i)
-  // and in the next row are consecutive (cell_grid.hpp).
-  auto candidates = [&](std::size_t i, std::array<Range, 4>& out) {
+  // and in the next row are consecutive (cell_grid.hpp), or two runs across a periodic x seam.
+  auto candidates = [&](std::size_t i, std::array<Range, 8>& out) {
     const int cell = grid.cell_of(x[i], y[i]);
     const int row = grid.row_of_cell(cell), column = grid.column_of_cell(cell);
-    const int c0 = std::max(column - 1, 0), c1 = std::min(column + 1, grid.nx() - 1);
+    // Column runs [first, last] in increasing order.
+    std::array<std::array<int, 2>, 2> runs{{{std::max(column - 1, 0), std::min(column + 1, nx - 1)}, {0, -1}}};
+    if (grid.wraps_x() && nx >= 3) {
+      if (column == 0) runs = {{{0, 1}, {nx - 1, nx - 1}}};
+      else if (column == nx - 1) runs = {{{0, 0}, {nx - 2, nx - 1}}};
+    }
+    // The next row: across the seam of a periodic y, none past the last row of an open one.
+    const bool has_next = ny > 1 && (grid.wraps_y() || row + 1 < ny);
     const int next = (row + 1) % ny;
     // Rows in increasing index order: the next row comes first only across the periodic seam.
     std::array<int, 2> rows{row, next};
-    const int n_rows = ny > 1 ? 2 : 1;
+    const int n_rows = has_next ? 2 : 1;
     if (n_rows == 2 && next < row) rows = {next, row};
     std::size_t m = 0;
     for (int part = 0; part < 2; ++part) {
       const std::vector<std::int32_t>& starts = part == 0 ? fluid_cells_ : boundary_cells_;
       const std::size_t base = part == 0 ? 0 : nf;
       for (int k = 0; k < 2; ++k) {
-        if (k >= n_rows) {
-          out[m++] = {0, 0};
-          continue;
+        for (const auto& run : runs) {
+          if (k >= n_rows || run[1] < run[0]) {
+            out[m++] = {0, 0};
+            continue;
+          }
+          const int r = rows[static_cast<std::size_t>(k)];
+          std::size_t a = base + static_cast<std::size_t>(starts[static_cast<std::size_t>(grid.cell_index(run[0], r))]);
+          std::size_t b =
+              base + static_cast<std::size_t>(starts[static_cast<std::size_t>(grid.cell_index(run[1], r)) + 1]);
+          if (r == row) a = std::max(a, i + 1);            // within a row, the lower index owns the pair
+          if (i >= n_centres) b = std::min(b, n_centres);  // no pairs among non-centres
+          out[m++] = {a, std::max(a, b)};
         }
-        const int r = rows[static_cast<std::size_t>(k)];
-        std::size_t a = base + static_cast<std::size_t>(starts[static_cast<std::size_t>(grid.cell_index(c0, r))]);
-        std::size_t b = base + static_cast<std::size_t>(starts[static_cast<std::size_t>(grid.cell_index(c1, r)) + 1]);
-        if (r == row) a = std::max(a, i + 1);            // within a row, the lower index owns the pair
-        if (i >= n_centres) b = std::min(b, n_centres);  // no pairs among non-centres
-        out[m++] = {a, std::max(a, b)};
       }
     }
   };
@@ -118,7 +136,7 @@ void VerletList::build_lists(const Particles& particles, const CellGrid& grid) {
   offsets_[0] = 0;
 #pragma omp parallel
   {
-    std::array<Range, 4> ranges;
+    std::array<Range, 8> ranges;
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       candidates(i, ranges);
@@ -128,12 +146,12 @@ void VerletList::build_lists(const Particles& particles, const CellGrid& grid) {
         std::int64_t in_range = 0;
 #pragma omp simd reduction(+ : in_range)
         for (std::size_t j = ranges[k].begin; j < ranges[k].end; ++j) {
-          const double dx = xi - x[j];
-          const double dy = periodic.minimum_image(yi - y[j]);
+          const double dx = box.minimum_image_x(xi - x[j]);
+          const double dy = box.minimum_image_y(yi - y[j]);
           in_range += dx * dx + dy * dy < radius2;
         }
         count += in_range;
-        if (k == 1) fluid = count;
+        if (k == 3) fluid = count;
       }
       fluid_count_[i] = static_cast<std::int32_t>(fluid);
       offsets_[i + 1] = count;
@@ -157,8 +175,8 @@ void VerletList::build_lists(const Particles& particles, const CellGrid& grid) {
       std::size_t count = 0;
       for (const Range& range : ranges)
         for (std::size_t j = range.begin; j < range.end; ++j) {
-          const double dx = xi - x[j];
-          const double dy = periodic.minimum_image(yi - y[j]);
+          const double dx = box.minimum_image_x(xi - x[j]);
+          const double dy = box.minimum_image_y(yi - y[j]);
           out[count] = static_cast<std::int32_t>(j);  // a rejected j is overwritten by the next
           count += dx * dx + dy * dy < radius2;
         }
@@ -172,13 +190,55 @@ void VerletList::build_lists(const Particles& particles, const CellGrid& grid) {
 // The displacement bound (see the header for the argument).
 
 double VerletList::displacement_bound_in_team(const Particles& particles) const {
+  return policy_ == RebuildPolicy::shear_fit ? shear_fit_bound_in_team(particles)
+                                             : max_displacement_bound_in_team(particles);
+}
+
+double VerletList::max_displacement_bound_in_team(const Particles& particles) const {
   constexpr double inf = std::numeric_limits<double>::infinity();
   constexpr double big = std::numeric_limits<double>::max();
   const double* x = particles.x.data();
   const double* y = particles.y.data();
   const double* xb = x_built_.data();
   const double* yb = y_built_.data();
-  const PeriodicY periodic = periodic_;
+  const std::size_t n_rows = rows_.size();
+  // Per row the largest |d|^2 of its fluid and boundary particles (fixed walls give 0).
+#pragma omp for schedule(static)
+  for (std::size_t r = 0; r < n_rows; ++r) {
+    RowCheck c;
+    int finite = 1;
+    double d2 = 0.0;
+    auto scan = [&](std::size_t first, std::size_t last) {
+      for (std::size_t i = first; i < last; ++i) {
+        const double dx = box_.minimum_image_x(x[i] - xb[i]), dy = box_.minimum_image_y(y[i] - yb[i]);
+        finite &= static_cast<int>((std::abs(dx) <= big) & (std::abs(dy) <= big));
+        d2 = std::max(d2, dx * dx + dy * dy);
+      }
+    };
+    scan(rows_[r].fluid_begin, rows_[r].fluid_end);
+    scan(rows_[r].boundary_begin, rows_[r].boundary_end);
+    c.plain2 = d2;
+    c.finite = finite != 0;
+    row_checks_[r] = c;
+  }
+  // (implicit barrier) Every thread combines the rows in the same order.
+  double d2 = 0.0;
+  bool finite = true;
+  for (std::size_t r = 0; r < n_rows; ++r) {
+    d2 = std::max(d2, row_checks_[r].plain2);
+    finite = finite && row_checks_[r].finite;
+  }
+  return finite ? 2.0 * std::sqrt(d2) : inf;
+}
+
+double VerletList::shear_fit_bound_in_team(const Particles& particles) const {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  constexpr double big = std::numeric_limits<double>::max();
+  const double* x = particles.x.data();
+  const double* y = particles.y.data();
+  const double* xb = x_built_.data();
+  const double* yb = y_built_.data();
+  const BoxOf<false, true> periodic{0.0, box_.ly};
   const std::size_t n_rows = rows_.size();
   const double rc = cutoff_;
 
@@ -189,7 +249,7 @@ double VerletList::displacement_bound_in_team(const Particles& particles) const 
     if (const std::int32_t k = representative_[g]; k >= 0) {
       wall[g] = true;
       sx[g] = x[k] - xb[k];
-      sy[g] = periodic.minimum_image(y[k] - yb[k]);
+      sy[g] = periodic.minimum_image_y(y[k] - yb[k]);
     }
   // The field u of the bound: the last check's fit, scaled by the time since the build (the
   // displacements of a steady flow grow linearly). Any u gives a valid bound.
@@ -209,7 +269,7 @@ double VerletList::displacement_bound_in_team(const Particles& particles) const 
     RowCheck c;
     const std::size_t f0 = rows_[r].fluid_begin, f1 = rows_[r].fluid_end;
     for (std::size_t i = f0; i < f1; ++i) {
-      const double dx = x[i] - xb[i], dy = periodic.minimum_image(y[i] - yb[i]);
+      const double dx = x[i] - xb[i], dy = periodic.minimum_image_y(y[i] - yb[i]);
       c.n += 1.0;
       c.sx += x[i];
       c.sxx += x[i] * x[i];
@@ -222,7 +282,7 @@ double VerletList::displacement_bound_in_team(const Particles& particles) const 
     int finite = 1;
 #pragma omp simd reduction(max : plain2, fit2, near0, near1, near2) reduction(& : finite)
     for (std::size_t i = f0; i < f1; ++i) {
-      const double dx = x[i] - xb[i], dy = periodic.minimum_image(y[i] - yb[i]);
+      const double dx = x[i] - xb[i], dy = periodic.minimum_image_y(y[i] - yb[i]);
       finite &= static_cast<int>((std::abs(dx) <= big) & (std::abs(dy) <= big));
       plain2 = std::max(plain2, dx * dx + dy * dy);
       const double fx = dx - u0x - gx * x[i], fy = dy - u0y - gy * x[i];
@@ -237,9 +297,9 @@ double VerletList::displacement_bound_in_team(const Particles& particles) const 
     c.fit2 = fit2;
     c.to_wall2 = {near0, near1, near2};
     for (std::size_t j = rows_[r].boundary_begin; j < rows_[r].boundary_end; ++j) {
-      const auto g = static_cast<std::size_t>(particles.kind[j]);
+      const auto g = static_cast<std::size_t>(1 + particles.wall[j]);
       const double ddx = x[j] - xb[j];
-      const double ex = ddx - sx[g], ey = periodic.minimum_image(y[j] - yb[j]) - sy[g];
+      const double ex = ddx - sx[g], ey = periodic.minimum_image_y(y[j] - yb[j]) - sy[g];
       finite &= static_cast<int>((std::abs(ex) <= big) & (std::abs(ey) <= big));
       c.rigid2[g] = std::max(c.rigid2[g], ex * ex + ey * ey);
       c.shift_x[g] = std::max(c.shift_x[g], std::abs(ddx));

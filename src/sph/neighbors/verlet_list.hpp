@@ -18,7 +18,14 @@
 // in increasing index order. Pairs of two particles at or beyond n_centres (boundary particles
 // that need no density) are left out.
 //
-// When to rebuild. A pair that was not listed had |x_ij| >= r_c + skin at the build; it can
+// When to rebuild (the policy is a parameter of the lists, RebuildPolicy). A pair that was not
+// listed had |x_ij| >= r_c + skin at the build; it can now interact only if its separation has
+// changed by more than the skin, i.e. |d_i - d_j| > skin, with d the displacement since the
+// build. `max_displacement` (any scene) bounds |d_i - d_j| by 2 max |d| over all particles (the
+// classic rule: rebuild when max |d| > skin/2). `shear_fit` (channels with walls normal to x
+// and y periodic: Couette, Poiseuille) is tighter:
+//
+// Shear fit. A pair that was not listed had |x_ij| >= r_c + skin at the build; it can
 // now interact only if its separation has changed by more than the skin, i.e.
 // |d_i - d_j| > skin, with d the displacement since the build. displacement_bound() bounds
 // |d_i - d_j| over every pair that could interact now, using three facts: for any linear field
@@ -39,19 +46,25 @@
 #include <span>
 #include <vector>
 
-#include "sph/core/periodic.hpp"
+#include "sph/core/box.hpp"
 #include "sph/neighbors/cell_grid.hpp"
 #include "sph/neighbors/huge_page_allocator.hpp"
 #include "sph/particles/particles.hpp"
 
 namespace sph {
 
+/// When the lists are rebuilt (see above).
+enum class RebuildPolicy { shear_fit, max_displacement };
+
 class VerletList {
  public:
   /// cutoff: interaction radius r_c; skin: absolute skin length; n_centres: particles
   /// [0, n_centres) need a summation density and get full lists from neighbors_of (fluid
-  /// only, or all particles when boundary particles need a density).
-  VerletList(double cutoff, double skin, PeriodicY periodic, std::size_t n_centres);
+  /// only, or all particles when boundary particles need a density). shear_fit needs a box
+  /// periodic in y only and at most two walls, each of constant x (boundary particles'
+  /// `wall` 0 or 1).
+  VerletList(double cutoff, double skin, Box box, std::size_t n_centres,
+             RebuildPolicy policy = RebuildPolicy::max_displacement);
   ~VerletList();
   VerletList(VerletList&&) noexcept;
   VerletList& operator=(VerletList&&) noexcept;
@@ -102,7 +115,8 @@ class VerletList {
   [[nodiscard]] long builds() const { return builds_; }
   [[nodiscard]] double cutoff() const { return cutoff_; }
   [[nodiscard]] double skin() const { return skin_; }
-  [[nodiscard]] const PeriodicY& periodic() const { return periodic_; }
+  [[nodiscard]] const Box& box() const { return box_; }
+  [[nodiscard]] RebuildPolicy policy() const { return policy_; }
 
  private:
   /// Per-row partial results of the displacement check, combined in row order.
@@ -120,11 +134,15 @@ class VerletList {
   struct FullView;
 
   void sort_by_cell(Particles& particles, CellGrid& grid);
-  void build_lists(const Particles& particles, const CellGrid& grid);
+  template <class TypedBox>
+  void build_lists(const Particles& particles, const CellGrid& grid, TypedBox box);
+  [[nodiscard]] double shear_fit_bound_in_team(const Particles& particles) const;
+  [[nodiscard]] double max_displacement_bound_in_team(const Particles& particles) const;
   void build_full_view() const;
 
   double cutoff_, skin_, radius_;
-  PeriodicY periodic_;
+  Box box_;
+  RebuildPolicy policy_;
   std::size_t n_centres_;
   long builds_ = 0;
   std::vector<Row> rows_;
@@ -133,7 +151,7 @@ class VerletList {
   std::vector<std::int32_t, HugePageAllocator<std::int32_t>> indices_;
   std::vector<double> x_built_, y_built_;
   CellGrid grid_;                                    ///< kept so that a rebuild reuses its buffers
-  std::array<std::int32_t, 3> representative_{-1, -1, -1};  ///< one particle per wall kind
+  std::array<std::int32_t, 3> representative_{-1, -1, -1};  ///< shear fit: one particle per wall (1 + wall)
   std::array<double, 3> wall_x_min_{}, wall_x_max_{};         ///< x extent of each wall at the build
   mutable std::vector<RowCheck> row_checks_;
   mutable Fit fit_;          ///< fitted at the last check, extrapolated for the next

@@ -15,16 +15,25 @@ Resolution resolution_of(const CaseConfig& config) {
 
 namespace {
 
+/// What a column holds: fluid, or the particles of wall 0 (x <= 0) or wall 1 (x >= L).
+enum class ColumnKind { fluid, left_wall, right_wall };
+
 struct Column {
   double x;
-  bool shifted;  ///< alternate columns are shifted by a/2 in y
-  ParticleKind kind;
+  bool shifted;  ///< alternate columns are shifted by a/2 in y (hexagonal lattice)
+  ColumnKind kind;
 };
+
+/// Distance between lattice columns: a sqrt(3)/2 (hexagonal) or a (square).
+double column_distance(const CaseConfig& config, const Resolution& res) {
+  return config.scene.lattice == LatticeType::square ? res.spacing : res.column_spacing();
+}
 
 /// The x positions of the lattice columns, with the kind of particle each holds.
 std::vector<Column> lattice_columns(const CaseConfig& config) {
   const Resolution res = resolution_of(config);
-  const double L = config.domain.width, dx = res.column_spacing();
+  const double L = config.domain.width, dx = column_distance(config, res);
+  const bool hexagonal = config.scene.lattice == LatticeType::hexagonal;
   // "paper": the lattice starts a/2 inside x = -r_c (r_c of the reference resolution, i.e.
   // the 760 case's wall thickness): this gives 760, 1710, 3080, 4800 fluid particles at
   // a = 0.3, 0.2, 0.15, 0.12.
@@ -42,10 +51,10 @@ std::vector<Column> lattice_columns(const CaseConfig& config) {
   const long k_max = static_cast<long>(std::ceil((L + res.cutoff - x0) / dx)) + 1;
   for (long k = k_min; k <= k_max; ++k) {
     const double x = x0 + static_cast<double>(k) * dx;
-    const bool shifted = ((k % 2) + 2) % 2 == 1;
-    if (x > 0.0 && x < L) columns.push_back({x, shifted, ParticleKind::fluid});
-    else if (x > -res.cutoff && x <= 0.0) columns.push_back({x, shifted, ParticleKind::left_wall});
-    else if (x >= L && x < L + res.cutoff) columns.push_back({x, shifted, ParticleKind::right_wall});
+    const bool shifted = hexagonal && ((k % 2) + 2) % 2 == 1;
+    if (x > 0.0 && x < L) columns.push_back({x, shifted, ColumnKind::fluid});
+    else if (x > -res.cutoff && x <= 0.0) columns.push_back({x, shifted, ColumnKind::left_wall});
+    else if (x >= L && x < L + res.cutoff) columns.push_back({x, shifted, ColumnKind::right_wall});
   }
   return columns;
 }
@@ -59,7 +68,7 @@ std::size_t particles_per_column(const CaseConfig& config) {
 std::size_t couette_fluid_count(const CaseConfig& config) {
   std::size_t n = 0;
   for (const Column& c : lattice_columns(config))
-    if (c.kind == ParticleKind::fluid) n += particles_per_column(config);
+    if (c.kind == ColumnKind::fluid) n += particles_per_column(config);
   return n;
 }
 
@@ -78,14 +87,20 @@ Particles make_couette_lattice(const CaseConfig& config) {
   std::int32_t lattice_index = 0;
   for (const Column& column : columns) {
     for (std::size_t row = 0; row < per_column; ++row, ++lattice_index) {
-      const std::size_t i = column.kind == ParticleKind::fluid ? next_fluid++ : next_boundary++;
+      const std::size_t i = column.kind == ColumnKind::fluid ? next_fluid++ : next_boundary++;
       particles.x[i] = column.x;
       particles.y[i] = (static_cast<double>(row) + (column.shifted ? 0.5 : 0.0)) * a;
-      particles.y_wall0[i] = particles.y[i];
-      particles.kind[i] = column.kind;
+      particles.x0[i] = particles.x[i];
+      particles.y0[i] = particles.y[i];
       particles.id[i] = lattice_index;
-      if (column.kind == ParticleKind::left_wall) particles.wall_distance[i] = -column.x;
-      if (column.kind == ParticleKind::right_wall) particles.wall_distance[i] = column.x - L;
+      if (column.kind == ColumnKind::left_wall) {
+        particles.wall[i] = 0;
+        particles.wall_distance[i] = -column.x;
+      }
+      if (column.kind == ColumnKind::right_wall) {
+        particles.wall[i] = 1;
+        particles.wall_distance[i] = column.x - L;
+      }
     }
   }
   if (config.initial.perturbation > 0.0) {

@@ -1,7 +1,8 @@
 #pragma once
-// The paper's initial state (section 2, SPEC 2): one hexagonal lattice laid over walls and
-// fluid; fluid particles lie between the wall planes x = 0 and x = L, boundary particles
-// within one cut-off beyond them.
+// The paper's initial state (section 2, SPEC 2): one hexagonal (or, with scene.lattice =
+// "square", square) lattice laid over walls and fluid; fluid particles lie between the wall
+// planes x = 0 and x = L, boundary particles within one cut-off beyond them: wall 0 (x <= 0)
+// and wall 1 (x >= L), the channel of the Couette and Poiseuille scenes.
 #include <cstddef>
 
 #include "sph/particles/particles.hpp"

@@ -14,12 +14,11 @@ void permute(std::vector<T>& values, const std::vector<std::int32_t>& order, std
 void permute_particles(Particles& particles, const std::vector<std::int32_t>& order) {
   // thread_local scratch: re-sorting allocates nothing after the first call.
   thread_local std::vector<double> scratch_d;
-  thread_local std::vector<ParticleKind> scratch_k;
   thread_local std::vector<std::int32_t> scratch_i;
   for (auto* v : {&particles.x, &particles.y, &particles.vx, &particles.vy, &particles.ax, &particles.ay,
-                  &particles.rho, &particles.p, &particles.y_wall0, &particles.wall_distance})
+                  &particles.rho, &particles.p, &particles.x0, &particles.y0, &particles.wall_distance})
     permute(*v, order, scratch_d);
-  permute(particles.kind, order, scratch_k);
+  permute(particles.wall, order, scratch_i);
   permute(particles.id, order, scratch_i);
 }
 

@@ -53,7 +53,7 @@ double neighbours_per_fluid_particle(const Simulation& sim) {
   for (std::size_t i = 0; i < p.size(); ++i)
     for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) {
       const auto j = static_cast<std::size_t>(nl.entries()[k]);
-      const double dx = p.x[i] - p.x[j], dy = sim.periodic().minimum_image(p.y[i] - p.y[j]);
+      const double dx = sim.box().minimum_image_x(p.x[i] - p.x[j]), dy = sim.box().minimum_image_y(p.y[i] - p.y[j]);
       if (dx * dx + dy * dy < rc2) count += static_cast<double>(i < p.n_fluid) + static_cast<double>(j < p.n_fluid);
     }
   return count / static_cast<double>(p.n_fluid);

@@ -1,5 +1,5 @@
 #pragma once
-// The fully resolved description of one Couette case: what a case file (TOML) and --set
+// The fully resolved description of one case (a scene and its parameters): what a case file (TOML) and --set
 // overrides produce, and what a run directory's config.toml records. Every key is documented
 // in docs/config.md with its unit and default. Defaults are the paper's Fig. 3 case
 // (Zhou, Ge & Li 2013, section 2.1), in the paper's reduced units (r_c = 1, m = 1, nu0 = 1
@@ -24,6 +24,17 @@ enum class WallPressure { summation, neumann };
 /// Where the lattice columns sit: "paper" lays one lattice from a/2 inside x = -1 (SPEC 2),
 /// "centred" centres the fluid columns between the walls.
 enum class LatticePlacement { paper, centred };
+/// The flow (scenes/): the paper's plane Couette flow, body-force channel flow, the doubly
+/// periodic Taylor-Green vortex, the lid-driven square cavity.
+enum class SceneType { couette, poiseuille, taylor_green, cavity };
+/// The initial lattice: the paper's hexagonal one, or square (Taylor-Green, cavity).
+enum class LatticeType { hexagonal, square };
+
+struct SceneConfig {
+  SceneType type = SceneType::couette;
+  double velocity = 1.0;  ///< U: Taylor-Green amplitude or cavity lid speed        [length/time]
+  LatticeType lattice = LatticeType::hexagonal;
+};
 
 struct DomainConfig {
   double width = 10.0;             ///< L, wall-to-wall distance (x)                  [length]
@@ -88,6 +99,7 @@ struct AnalysisConfig {
 };
 
 struct CaseConfig {
+  SceneConfig scene;
   DomainConfig domain;
   FluidConfig fluid;
   KernelConfig kernel;

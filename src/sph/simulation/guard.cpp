@@ -38,7 +38,6 @@ std::string likely_cause(const Simulation& sim, double max_acceleration) {
 
 void Simulation::check_state() const {
   const Particles& p = particles_;
-  const double L = config_.domain.width;
   double max_a = 0.0;
   for (std::size_t i = 0; i < p.n_fluid; ++i)
     if (std::isfinite(p.ax[i]) && std::isfinite(p.ay[i])) max_a = std::max(max_a, std::hypot(p.ax[i], p.ay[i]));
@@ -52,8 +51,11 @@ void Simulation::check_state() const {
     const char* names[] = {"x", "y", "vx", "vy", "ax", "ay", "rho"};
     for (int k = 0; k < 7; ++k)
       if (!std::isfinite(values[k])) fail(i, fmt::format("has a non-finite {} ({})", names[k], values[k]));
-    if (!(p.x[i] > 0.0 && p.x[i] < L))
-      fail(i, fmt::format("is at x = {:.6g}, inside a wall (fluid must stay within 0 < x < {})", p.x[i], L));
+    for (const Wall& wall : walls_)
+      if (!(wall.distance(p.x[i], p.y[i]) > 0.0))
+        fail(i, fmt::format("is at (x, y) = ({:.6g}, {:.6g}), inside the {} wall (fluid must stay on the fluid side "
+                            "of its plane through ({:g}, {:g}) with normal ({:g}, {:g}))",
+                            p.x[i], p.y[i], wall.name, wall.point.x, wall.point.y, wall.normal.x, wall.normal.y));
   }
   if (!(max_density_deviation_ <= config_.guard.max_density_deviation)) {
     std::size_t worst = 0;

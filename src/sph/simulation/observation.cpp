@@ -1,42 +1,70 @@
 #include "sph/simulation/observation.hpp"
 
+#include <array>
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
+#include "sph/analysis/advice.hpp"
 #include "sph/simulation/pair_terms_factory.hpp"
 
 namespace sph {
 
-bool right_wall_drives(const CaseConfig& config) {
-  return config.walls.right_velocity != 0.0 || config.walls.left_velocity == 0.0;
-}
-
 namespace {
 
-/// Per fluid particle: forces of each wall and the velocity-gradient sums of eq. (16).
-struct ParticleSums {
-  Vec2 from_left, from_right;
-  double sxx = 0.0, syy = 0.0, syx = 0.0, sxy = 0.0;  ///< sum_j m v_ij^a dW/dx^b
+constexpr std::size_t kMaxWalls = 8;
+
+/// The value as computed, kept out of a fused multiply-add with what follows: GCC contracts
+/// a * b + c into one FMA where the surrounding code lets it (-ffp-contract=fast, the default),
+/// and whether it does depends on that code. The wall-force sums keep the unfused products so
+/// that they stay bit for bit those of every earlier sphlab run (tests/data/couette_regression).
+inline Vec2 unfused(Vec2 v) {
+  __asm__("" : "+x"(v.x), "+x"(v.y));
+  return v;
+}
+inline double unfused(double v) {
+  __asm__("" : "+x"(v));
+  return v;
+}
+
+
+/// Per fluid particle: the velocity-gradient sums of eq. (16), sum_j m v_ij^a dW/dx^b.
+struct GradientSums {
+  double sxx = 0.0, syy = 0.0, syx = 0.0, sxy = 0.0;
 };
 
 }  // namespace
 
-Observation observe(const Simulation& sim) {
+Vec2 FlowObservation::boundary_force_on(std::size_t i) const {
+  const std::size_t n_walls = wall_force.size();
+  if (n_walls == 0) return {};
+  Vec2 f = particle_wall_force[i * n_walls];
+  for (std::size_t w = 1; w < n_walls; ++w) f += particle_wall_force[i * n_walls + w];
+  return f;
+}
+
+FlowObservation observe_flow(const Simulation& sim) {
   sim.check_state();  // never write a NaN: diagnose first
   const Particles& p = sim.particles();
-  const CaseConfig& c = sim.config();
-  const double t = sim.time();
-  std::vector<ParticleSums> sums(p.n_fluid);
+  const std::size_t n_walls = sim.walls().size();
+  if (n_walls > kMaxWalls) throw std::invalid_argument("observe_flow: more walls than it can sum");
+  FlowObservation o;
+  o.t = sim.time();
+  o.wall_force.assign(n_walls, Vec2{});
+  o.particle_wall_force.assign(p.n_fluid * n_walls, Vec2{});
+  o.shear_rate.assign(p.n_fluid, 0.0);
+  std::vector<GradientSums> sums(p.n_fluid);
   std::visit(
       [&](const auto& kernel) {
-        const auto terms = make_pair_terms(sim, kernel, t);
+        const auto terms = make_pair_terms(sim, kernel);
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < p.n_fluid; ++i) {
-          ParticleSums s;
+          GradientSums s;
+          std::array<Vec2, kMaxWalls> from_wall{};  // in registers, as the sums below
           terms.for_each_pair(p, i, sim.neighbors().neighbors_of(i), [&](std::size_t j, const PairGeometry& g) {
             const PairAcceleration a = terms.interact(p, i, j, g);
             const Vec2 total = a.pressure + a.viscous;
-            if (j >= p.n_fluid) (p.kind[j] == ParticleKind::left_wall ? s.from_left : s.from_right) += p.mass * total;
+            if (j >= p.n_fluid) from_wall[static_cast<std::size_t>(p.wall[j])] += unfused(p.mass * total);
             const double wx = g.F * g.dx, wy = g.F * g.dy;  // grad_i W_ij
             s.sxx += p.mass * a.v_ij.x * wx;
             s.syy += p.mass * a.v_ij.y * wy;
@@ -44,46 +72,53 @@ Observation observe(const Simulation& sim) {
             s.sxy += p.mass * a.v_ij.x * wy;
           });
           sums[i] = s;
+          for (std::size_t w = 0; w < n_walls; ++w) o.particle_wall_force[i * n_walls + w] = from_wall[w];
         }
       },
       sim.kernel());
 
-  // Serial reductions in particle order: the same numbers whatever the thread count.
-  Observation o;
-  o.t = t;
   o.density_deviation = sim.max_density_deviation();
   const double mu0 = sim.mu0();
+  // This loop is the one of every earlier sphlab, statement for statement, so that GCC contracts
+  // and vectorises it as before and the published numbers stay bit for bit (walls 0 and 1 are
+  // summed here, further walls and the shear rates in the loops below).
+  Vec2 first_wall, second_wall;
+  const bool two = n_walls >= 2, one = n_walls >= 1;
   for (std::size_t i = 0; i < p.n_fluid; ++i) {
-    const ParticleSums& s = sums[i];
-    o.left_wall_force += s.from_left;
-    o.right_wall_force += s.from_right;
+    const GradientSums& s = sums[i];
+    first_wall += one ? o.particle_wall_force[i * n_walls] : Vec2{};
+    second_wall += two ? o.particle_wall_force[i * n_walls + 1] : Vec2{};
     const double rho = p.rho[i];
-    // Eq. (16): local nominal viscous dissipation; eq. (17): summed with volume m/rho.
+    // Eq. (16): local nominal viscous dissipation mu0 (2 D:D); eq. (17): summed with volume m/rho.
     const double phi = mu0 / (rho * rho) * (2.0 * s.sxx * s.sxx + 2.0 * s.syy * s.syy + (s.syx + s.sxy) * (s.syx + s.sxy));
     o.dissipation_nominal += p.mass / rho * phi;
     const double v2 = p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i];
-    o.kinetic_energy += 0.5 * p.mass * v2;
-    o.momentum += p.mass * Vec2{p.vx[i], p.vy[i]};
+    o.kinetic_energy += unfused(0.5 * p.mass * v2);
+    // As GCC compiled it before: the x product rounded, then added; y fused (one rounding).
+    o.momentum.x += unfused(p.mass * p.vx[i]);
+    o.momentum.y = std::fma(p.mass, p.vy[i], o.momentum.y);
     o.max_speed = std::max(o.max_speed, std::sqrt(v2));
   }
-  const bool right = right_wall_drives(c);
-  o.wall_force = right ? o.right_wall_force : o.left_wall_force;
-  const double V_left = sim.left_wall().velocity(t), V_right = sim.right_wall().velocity(t);
-  o.tau = o.wall_force.y / c.domain.length;
-  const double shear_rate = (V_right - V_left) / c.domain.width;
-  if (shear_rate != 0.0) {
-    // The driving wall's stress: positive mu when the fluid drags on it (F_y opposes V).
-    const double sign = right ? 1.0 : -1.0;
-    o.mu_ratio = sign * o.tau / shear_rate / mu0;
+  if (one) o.wall_force[0] = first_wall;
+  if (two) o.wall_force[1] = second_wall;
+  for (std::size_t w = 2; w < n_walls; ++w)
+    for (std::size_t i = 0; i < p.n_fluid; ++i) o.wall_force[w] += o.particle_wall_force[i * n_walls + w];
+  for (std::size_t i = 0; i < p.n_fluid; ++i) {
+    const GradientSums& s = sums[i];
+    const double rho = p.rho[i];
+    o.shear_rate[i] =
+        std::sqrt(2.0 * s.sxx * s.sxx + 2.0 * s.syy * s.syy + (s.syx + s.sxy) * (s.syx + s.sxy)) / rho;
   }
-  // Eq. (18): the power the walls put into the fluid.
-  o.dissipation_total = o.left_wall_force.y * V_left + o.right_wall_force.y * V_right;
-  o.dissipation_theoretical = mu0 * shear_rate * shear_rate * c.domain.width * c.domain.length;
-  const std::size_t k = sim.tracked_particle();
-  o.tracked_boundary_force = sums[k].from_left + sums[k].from_right;
-  o.tracked_x = p.x[k];
-  o.tracked_vy = p.vy[k];
   return o;
+}
+
+double elastic_fraction(const Simulation& sim, const FlowObservation& o) {
+  if (o.shear_rate.empty()) return 0.0;
+  const CaseConfig& c = sim.config();
+  std::size_t elastic = 0;
+  for (const double g : o.shear_rate)
+    elastic += local_ratio(c.fluid.viscosity, g, c.fluid.stiffness) <= newtonian_ratio_threshold;
+  return static_cast<double>(elastic) / static_cast<double>(o.shear_rate.size());
 }
 
 OutputFields density_and_pressure_for_output(const Simulation& sim) {
@@ -93,7 +128,7 @@ OutputFields density_and_pressure_for_output(const Simulation& sim) {
   std::vector<double> weight(p.size(), 0.0), rho_sum(p.size(), 0.0), p_sum(p.size(), 0.0);
   std::visit(
       [&](const auto& kernel) {
-        const auto terms = make_pair_terms(sim, kernel, sim.time());
+        const auto terms = make_pair_terms(sim, kernel);
         // Serial, in particle order: the same numbers whatever the thread count.
         for (std::size_t i = 0; i < p.n_fluid; ++i)
           terms.for_each_pair(p, i, sim.neighbors().neighbors_of(i), [&](std::size_t j, const PairGeometry& g) {

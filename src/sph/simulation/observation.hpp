@@ -1,9 +1,10 @@
 #pragma once
-// What a run measures at an output time (SPEC 3): wall forces, the shear stress and the
-// effective viscosity it implies, dissipation (eqs. 15-18), energy, momentum, density
-// fluctuation and the force of the walls on the tracked near-wall particle. Observers read
-// the state; they never change it.
-#include <optional>
+// What every scene measures at an output time (the common part of the observers,
+// observers/scene_observer.hpp): the force of each wall on the fluid, energy, momentum,
+// density fluctuation, the nominal dissipation of eqs. (16)-(17), and per fluid particle the
+// SPH velocity gradient's shear rate and the force of the boundary particles. Observers read the
+// state; they never change it. Sums are taken serially in particle order: the same numbers
+// whatever the thread count.
 #include <vector>
 
 #include "sph/core/vec2.hpp"
@@ -11,28 +12,33 @@
 
 namespace sph {
 
-struct Observation {
+struct FlowObservation {
   double t = 0.0;
-  Vec2 wall_force;        ///< force of the moving wall's particles on the fluid
-  Vec2 left_wall_force;   ///< force of the wall at x = 0 on the fluid
-  Vec2 right_wall_force;  ///< force of the wall at x = L on the fluid
-  double tau = 0.0;       ///< shear stress of the moving wall, F_y / H
-  std::optional<double> mu_ratio;  ///< (tau / gamma_dot) / mu0; empty while the wall is at rest
+  std::vector<Vec2> wall_force;  ///< per wall: force of its particles on the fluid
   double kinetic_energy = 0.0;
   Vec2 momentum;
   double density_deviation = 0.0;    ///< max |rho - rho0| / rho0 over fluid particles
-  double dissipation_nominal = 0.0;  ///< eqs. (16)-(17)
-  double dissipation_total = 0.0;    ///< eq. (18), F . V summed over both walls
-  double dissipation_theoretical = 0.0;  ///< mu0 gamma_dot^2 L H at the current wall velocity
-  Vec2 tracked_boundary_force;  ///< force of all boundary particles on the tracked particle
-  double tracked_x = 0.0, tracked_vy = 0.0;
+  double dissipation_nominal = 0.0;  ///< eqs. (16)-(17): sum_i (m/rho_i) mu0 gamma_dot_i^2
   double max_speed = 0.0;
+  /// Per fluid particle and wall (index i * n_walls + w): the force of that wall's particles.
+  std::vector<Vec2> particle_wall_force;
+  /// Per fluid particle: the local shear rate sqrt(2 D:D) of the SPH velocity gradient
+  /// grad v_i = -(1/rho_i) sum_j m v_ij (x) grad_i W_ij (boundary j with its eq. 8 velocity);
+  /// for a simple shear v_y = G x it is |G|.
+  std::vector<double> shear_rate;
+
+  /// Force of all boundary particles on fluid particle i (walls summed in their order).
+  [[nodiscard]] Vec2 boundary_force_on(std::size_t i) const;
 };
 
-/// True when the right wall is the moving (driving) wall; otherwise the left one.
-bool right_wall_drives(const CaseConfig& config);
+FlowObservation observe_flow(const Simulation& sim);
 
-Observation observe(const Simulation& sim);
+/// The paper's number nu0 gamma_dot / K (eq. 11) at a local shear rate.
+inline double local_ratio(double nu0, double shear_rate, double K) { return nu0 * shear_rate / K; }
+
+/// Fraction of fluid particles whose local ratio is at or below the paper's threshold 3e-3:
+/// where its criterion says the flow is elastic.
+double elastic_fraction(const Simulation& sim, const FlowObservation& o);
 
 /// Density and pressure of every particle, as fields for the snapshots. Fluid particles and,
 /// under walls.pressure = "summation", boundary particles: their own values. Under the Neumann

@@ -1,9 +1,10 @@
 #pragma once
 // Everything one fluid-particle pair interaction needs, resolved once per step, and the
 // interaction itself: eq. (5) between fluid particles, with eq. (8) when j is a boundary
-// particle (PairTerms, used by the observers), and the same formulas as the vectorised loops
-// of the step over half lists (namespace pair_loops, used by Simulation). The two are kept
-// side by side and checked against each other (tests/unit/test_determinism.cpp).
+// particle. Two callers, one set of formulas (physics/momentum_terms.hpp,
+// boundary/fictitious_velocity.hpp, boundary/wall.hpp): PairTerms, readable, used by the
+// observers; and the vectorised loops of the step over half lists (namespace pair_loops, used by
+// Simulation). They are checked against each other (tests/unit/test_determinism.cpp).
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -11,7 +12,8 @@
 #include <span>
 
 #include "sph/boundary/fictitious_velocity.hpp"
-#include "sph/core/periodic.hpp"
+#include "sph/boundary/wall.hpp"
+#include "sph/core/box.hpp"
 #include "sph/core/vec2.hpp"
 #include "sph/kernels/kernel.hpp"
 #include "sph/particles/particles.hpp"
@@ -21,7 +23,7 @@ namespace sph {
 
 /// The pair quantities, computed once per pair and handed to every term (STYLE 2).
 struct PairGeometry {
-  double dx, dy;  ///< x_ij = x_i - x_j (minimum image in y)
+  double dx, dy;  ///< x_ij = x_i - x_j (minimum image in a periodic direction)
   double F;       ///< (1/r) dW/dr at r_ij
 };
 
@@ -36,16 +38,15 @@ template <SmoothingKernel Kernel>
 struct PairTerms {
   Kernel kernel;
   double cutoff2;
-  PeriodicY periodic;
+  Box box;
+  const Walls* walls;  ///< the scene's walls (boundary particle j belongs to walls[wall[j]])
   double mass;
   double mu;         ///< dynamic viscosity, the same for every particle (eq. 10: mu_i = mu0)
   double beta_max;   ///< cap of eq. (8)
   bool neumann;      ///< boundary particles take the fluid particle's rho and P
-  double width;      ///< L: the right wall plane is x = L, the left one x = 0
-  double left_wall_velocity, right_wall_velocity;
 
   /// The interaction of fluid particle i with particle j of `particles`, for a pair inside
-  /// the cut-off with geometry g.
+  /// the cut-off with geometry g. A boundary particle's velocity is its wall's velocity V.
   [[nodiscard]] PairAcceleration interact(const Particles& particles, std::size_t i, std::size_t j,
                                           const PairGeometry& g) const {
     const double rho_i = particles.rho[i], p_i = particles.p[i];
@@ -53,14 +54,18 @@ struct PairTerms {
     Vec2 v_ij{particles.vx[i] - particles.vx[j], particles.vy[i] - particles.vy[j]};
     if (j >= particles.n_fluid) {
       // Boundary particle: fictitious velocity of eq. (8), v_i - v_j = beta (v_i - V).
-      const bool left = particles.kind[j] == ParticleKind::left_wall;
-      const double d_i = left ? particles.x[i] : width - particles.x[i];
-      const double V = left ? left_wall_velocity : right_wall_velocity;
+      const Wall& wall = (*walls)[static_cast<std::size_t>(particles.wall[j])];
+      const double d_i = wall.distance(particles.x[i], particles.y[i]);
       const double beta = no_slip_factor(d_i, particles.wall_distance[j], beta_max);
-      v_ij = {beta * particles.vx[i], beta * (particles.vy[i] - V)};
+      v_ij = {no_slip_relative_velocity(beta, particles.vx[i], particles.vx[j]),
+              no_slip_relative_velocity(beta, particles.vy[i], particles.vy[j])};
       if (neumann) { rho_j = rho_i; p_j = p_i; }
     }
-    const double pressure = pressure_pair_coefficient(mass, p_i, rho_i, p_j, rho_j) * g.F;
+    const double pressure =
+        pressure_pair_term(mass, pressure_over_rho2(p_i, rho_i), pressure_over_rho2(p_j, rho_j), g.F);
+    // The paper's form m (mu_i + mu_j) / (rho_i rho_j) F: the loops multiply by 1/rho per
+    // particle instead (morris_viscous_term), which differs in the last bit; the observers keep
+    // the division so that their numbers stay those of every published run.
     const double viscous = morris_viscous_coefficient(mass, mu, mu, rho_i, rho_j, g.F);
     return {{pressure * g.dx, pressure * g.dy}, {viscous * v_ij.x, viscous * v_ij.y}, v_ij};
   }
@@ -71,8 +76,8 @@ struct PairTerms {
                      F&& f) const {
     const double xi = particles.x[i], yi = particles.y[i];
     for (const std::int32_t j : neighbors) {
-      const double dx = xi - particles.x[j];
-      const double dy = periodic.minimum_image(yi - particles.y[j]);
+      const double dx = box.minimum_image_x(xi - particles.x[j]);
+      const double dy = box.minimum_image_y(yi - particles.y[j]);
       const double r2 = dx * dx + dy * dy;
       if (r2 >= cutoff2) continue;
       f(static_cast<std::size_t>(j), PairGeometry{dx, dy, kernel.dW_dr_over_r(std::sqrt(r2))});
@@ -89,7 +94,8 @@ namespace pair_loops {
 // the list read valid indices (VerletList::kEntryPadding) and change nothing. Lane l sums
 // entries l, l + kLanes, ...; the lanes are added in a fixed tree: each sum has one order,
 // set by the list alone (not by the thread count, nor by memory alignment), and no scalar
-// remainder loop is needed.
+// remainder loop is needed. Every loop is instantiated per kernel and per box (BoxOf), so a
+// direction that does not wrap costs nothing.
 
 inline constexpr std::size_t kLanes = 8;
 
@@ -97,13 +103,13 @@ inline double lane_sum(const double (&v)[kLanes]) {
   return ((v[0] + v[1]) + (v[2] + v[3])) + ((v[4] + v[5]) + (v[6] + v[7]));
 }
 
-/// Eq. (4) for the pairs [kb, ke) of an owner at (xi, yi): returns sum_j W_ij, adds W_ij to
-/// rho_sum[j] for the pairs before scatter_end, stores F_ij = (1/r) dW/dr (0 beyond r_c) for
-/// the force pass.
-template <class Kernel>
-[[gnu::always_inline]] inline double density_pairs(const Kernel kernel, const PeriodicY periodic, const double rc2,
+/// Sums of eq. (4) for the pairs [kb, ke) of an owner at (xi, yi): returns sum_j W_ij, adds
+/// W_ij to w_sum[j] for the pairs before scatter_end, stores F_ij = (1/r) dW/dr (0 beyond r_c)
+/// for the force pass.
+template <class Kernel, class TypedBox>
+[[gnu::always_inline]] inline double density_pairs(const Kernel kernel, const TypedBox box, const double rc2,
                                                    const double xi, const double yi, const double* __restrict x,
-                                                   const double* __restrict y, double* __restrict rho_sum,
+                                                   const double* __restrict y, double* __restrict w_sum,
                                                    double* __restrict pair_f, const std::int32_t* __restrict j_of,
                                                    const std::size_t kb, const std::size_t scatter_end,
                                                    const std::size_t ke) {
@@ -113,8 +119,8 @@ template <class Kernel>
     for (std::size_t l = 0; l < kLanes; ++l) {
       const std::size_t k = k0 + l;
       const std::int32_t j = j_of[k];
-      const double dx = xi - x[j];
-      const double dy = periodic.minimum_image(yi - y[j]);
+      const double dx = box.minimum_image_x(xi - x[j]);
+      const double dy = box.minimum_image_y(yi - y[j]);
       const double r2 = dx * dx + dy * dy;
       const bool listed = k < ke, inside = listed && r2 < rc2;
       const double r = std::sqrt(r2);
@@ -123,7 +129,7 @@ template <class Kernel>
       const double w = inside ? kernel.W(r) : 0.0;
       const double f = inside ? kernel.dW_dr_over_r(r) : 0.0;
       if (listed) pair_f[k] = f;
-      if (k < scatter_end) rho_sum[j] += w;
+      if (k < scatter_end) w_sum[j] += w;
       lane[l] += w;
     }
   }
@@ -132,13 +138,14 @@ template <class Kernel>
 
 /// The state one force loop reads, as raw arrays (pointers into Particles and Simulation).
 struct ForceArrays {
-  const double *x, *y, *vx, *vy, *p_over_rho2, *inv_rho, *pair_f, *wall_plane, *wall_sign, *wall_distance;
+  const double *x, *y, *vx, *vy, *p_over_rho2, *inv_rho, *pair_f, *wall_plane, *wall_nx, *wall_ny, *wall_distance;
   double *ax, *ay;
   const std::int32_t* j_of;
 };
 
+template <class TypedBox>
 struct ForceConstants {
-  PeriodicY periodic;
+  TypedBox box;
   double mass;      ///< m (all particles)
   double two_mu_m;  ///< m (mu_i + mu_j), the same for every pair (eq. 10: mu = mu0)
   double beta_max;  ///< cap of eq. (8)
@@ -147,8 +154,10 @@ struct ForceConstants {
 
 /// Eq. (5) between fluid owner i and its fluid neighbours [kb, ke): adds the force to i's
 /// sums and its opposite to each j (the pressure and viscous terms are antisymmetric).
-[[gnu::always_inline]] inline void fluid_pairs(const ForceArrays& a, const ForceConstants& c, const std::size_t i,
-                                              const std::size_t kb, const std::size_t ke, double& ax_i, double& ay_i) {
+template <class TypedBox>
+[[gnu::always_inline]] inline void fluid_pairs(const ForceArrays& a, const ForceConstants<TypedBox>& c,
+                                              const std::size_t i, const std::size_t kb, const std::size_t ke,
+                                              double& ax_i, double& ay_i) {
   const double* __restrict x = a.x;
   const double* __restrict y = a.y;
   const double* __restrict vx = a.vx;
@@ -159,7 +168,7 @@ struct ForceConstants {
   const std::int32_t* __restrict j_of = a.j_of;
   double* __restrict ax = a.ax;
   double* __restrict ay = a.ay;
-  const PeriodicY periodic = c.periodic;
+  const TypedBox box = c.box;
   const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], pri = pr[i], vi = c.two_mu_m * ir[i], m = c.mass;
   double sx[kLanes] = {}, sy[kLanes] = {};
   for (std::size_t k0 = kb; k0 < ke; k0 += kLanes) {
@@ -169,11 +178,10 @@ struct ForceConstants {
       const bool listed = k < ke;
       const std::int32_t j = j_of[k];
       const double fk = listed ? f[k] : 0.0;
-      const double dx = xi - x[j];
-      const double dy = periodic.minimum_image(yi - y[j]);
-      // pressure_pair_coefficient (eq. 5) with P/rho^2 precomputed; Morris' term with 1/rho.
-      const double pressure = -m * (pri + pr[j]) * fk;
-      const double viscous = vi * ir[j] * fk;
+      const double dx = box.minimum_image_x(xi - x[j]);
+      const double dy = box.minimum_image_y(yi - y[j]);
+      const double pressure = pressure_pair_term(m, pri, pr[j], fk);
+      const double viscous = morris_viscous_term(vi, ir[j], fk);
       const double fx = pressure * dx + viscous * (vxi - vx[j]);
       const double fy = pressure * dy + viscous * (vyi - vy[j]);
       sx[l] += listed ? fx : 0.0;
@@ -188,34 +196,35 @@ struct ForceConstants {
   ay_i += lane_sum(sy);
 }
 
-/// The boundary particle's side of eq. (8): d_i = plane + sign x_i is fluid particle i's
-/// distance from the wall plane of boundary particle b, d_b that of b, and v_i - v_b is
-/// replaced by beta (v_i - V), beta = min(beta_max, 1 + d_b/d_i), V = v_b the wall velocity.
-/// With the Neumann condition b takes i's rho and P. Plain scalars (no struct loads inside the
-/// loop) so that the loops calling it vectorise.
+/// One fluid-boundary pair, eq. (5) with eq. (8): (xi, yi) is fluid particle i, (plane, nx, ny)
+/// the wall plane of boundary particle b and d_b b's distance behind it; v_i - v_b becomes
+/// beta (v_i - V), V = v_b the wall velocity. With the Neumann condition b takes i's rho and P.
+/// Plain scalars (no struct loads inside the loop) so that the loops calling it vectorise.
 struct WallPair {
   double fx, fy;
 };
 template <bool neumann>
-WallPair wall_pair(double m, double two_mu_m, double beta_max, double dx, double dy, double xi,
-                          double vxi, double vyi, double pri, double iri, double vxb, double vyb, double prb,
-                          double irb, double plane, double sign, double d_b, double f) {
-  const double d_i = plane + sign * xi;
-  const double beta = std::min(beta_max, 1.0 + d_b / d_i);
+[[gnu::always_inline]] inline WallPair wall_pair(double m, double two_mu_m, double beta_max, double dx, double dy,
+                                                 double xi, double yi, double vxi, double vyi, double pri, double iri,
+                                                 double vxb, double vyb, double prb, double irb, double plane,
+                                                 double nx, double ny, double d_b, double f) {
+  const double d_i = Wall::signed_wall_distance(plane, nx, ny, xi, yi);
+  const double beta = no_slip_factor(d_i, d_b, beta_max);
   if constexpr (neumann) {
     prb = pri;
     irb = iri;
   }
-  const double pressure = -m * (pri + prb) * f;
-  const double viscous = two_mu_m * iri * irb * f;
-  return {pressure * dx + viscous * (beta * (vxi - vxb)), pressure * dy + viscous * (beta * (vyi - vyb))};
+  const double pressure = pressure_pair_term(m, pri, prb, f);
+  const double viscous = morris_viscous_term(two_mu_m * iri, irb, f);
+  return {pressure * dx + viscous * no_slip_relative_velocity(beta, vxi, vxb),
+          pressure * dy + viscous * no_slip_relative_velocity(beta, vyi, vyb)};
 }
 
 /// Eq. (5) with eq. (8) between fluid owner i and its boundary neighbours [kb, ke): adds the
 /// force to i's sums (boundary particles need none).
-template <bool neumann>
-void wall_pairs_of_fluid(const ForceArrays& a, const ForceConstants& c, const std::size_t i,
-                                const std::size_t kb, const std::size_t ke, double& ax_i, double& ay_i) {
+template <bool neumann, class TypedBox>
+void wall_pairs_of_fluid(const ForceArrays& a, const ForceConstants<TypedBox>& c, const std::size_t i,
+                         const std::size_t kb, const std::size_t ke, double& ax_i, double& ay_i) {
   const double* __restrict x = a.x;
   const double* __restrict y = a.y;
   const double* __restrict vx = a.vx;
@@ -224,10 +233,11 @@ void wall_pairs_of_fluid(const ForceArrays& a, const ForceConstants& c, const st
   const double* __restrict ir = a.inv_rho;
   const double* __restrict f = a.pair_f;
   const double* __restrict plane = a.wall_plane;
-  const double* __restrict sign = a.wall_sign;
+  const double* __restrict nx = a.wall_nx;
+  const double* __restrict ny = a.wall_ny;
   const double* __restrict dist = a.wall_distance;
   const std::int32_t* __restrict j_of = a.j_of;
-  const PeriodicY periodic = c.periodic;
+  const TypedBox box = c.box;
   const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], pri = pr[i], iri = ir[i];
   const double m = c.mass, two_mu_m = c.two_mu_m, beta_max = c.beta_max;
   double sx[kLanes] = {}, sy[kLanes] = {};
@@ -238,12 +248,11 @@ void wall_pairs_of_fluid(const ForceArrays& a, const ForceConstants& c, const st
       const std::int32_t j = j_of[k];
       const bool listed = k < ke;
       const double fk = listed ? f[k] : 0.0;
-      const double dx = xi - x[j];
-      const double dy = periodic.minimum_image(yi - y[j]);
-      const WallPair w =
-          wall_pair<neumann>(m, two_mu_m, beta_max, dx, dy, xi, vxi, vyi, pri, iri, vx[j], vy[j], pr[j], ir[j],
-                             listed ? plane[j] : 1.0, sign[j], dist[j], fk);
-      // A lane past the end may hold a fluid j (plane = sign = 0, so d_i = 0): its plane is
+      const double dx = box.minimum_image_x(xi - x[j]);
+      const double dy = box.minimum_image_y(yi - y[j]);
+      const WallPair w = wall_pair<neumann>(m, two_mu_m, beta_max, dx, dy, xi, yi, vxi, vyi, pri, iri, vx[j], vy[j],
+                                            pr[j], ir[j], listed ? plane[j] : 1.0, nx[j], ny[j], dist[j], fk);
+      // A lane past the end may hold a fluid j (plane = n = 0, so d_i = 0): its plane is
       // replaced so that d_i != 0, and with fk = 0 its force is exactly 0. (Selecting the sum
       // instead would make GCC keep the division in a branch and not vectorise.)
       sx[l] += w.fx;
@@ -256,9 +265,9 @@ void wall_pairs_of_fluid(const ForceArrays& a, const ForceConstants& c, const st
 
 /// The same pairs owned by boundary particle b, its fluid neighbours [kb, ke): each fluid j
 /// takes its force.
-template <bool neumann>
-void wall_pairs_of_boundary(const ForceArrays& a, const ForceConstants& c, const std::size_t b,
-                                   const std::size_t kb, const std::size_t ke) {
+template <bool neumann, class TypedBox>
+void wall_pairs_of_boundary(const ForceArrays& a, const ForceConstants<TypedBox>& c, const std::size_t b,
+                            const std::size_t kb, const std::size_t ke) {
   const double* __restrict x = a.x;
   const double* __restrict y = a.y;
   const double* __restrict vx = a.vx;
@@ -269,9 +278,9 @@ void wall_pairs_of_boundary(const ForceArrays& a, const ForceConstants& c, const
   const std::int32_t* __restrict j_of = a.j_of;
   double* __restrict ax = a.ax;
   double* __restrict ay = a.ay;
-  const PeriodicY periodic = c.periodic;
+  const TypedBox box = c.box;
   const double xb = x[b], yb = y[b], vxb = vx[b], vyb = vy[b], prb = pr[b], irb = ir[b];
-  const double plane = a.wall_plane[b], sign = a.wall_sign[b], d_b = a.wall_distance[b];
+  const double plane = a.wall_plane[b], nx = a.wall_nx[b], ny = a.wall_ny[b], d_b = a.wall_distance[b];
   const double m = c.mass, two_mu_m = c.two_mu_m, beta_max = c.beta_max;
   for (std::size_t k0 = kb; k0 < ke; k0 += kLanes) {
 #pragma omp simd
@@ -279,10 +288,10 @@ void wall_pairs_of_boundary(const ForceArrays& a, const ForceConstants& c, const
       const std::size_t k = k0 + l;
       const std::int32_t j = j_of[k];
       const double fk = k < ke ? f[k] : 0.0;
-      const double dx = x[j] - xb;
-      const double dy = periodic.minimum_image(y[j] - yb);
-      const WallPair w = wall_pair<neumann>(m, two_mu_m, beta_max, dx, dy, x[j], vx[j], vy[j], pr[j], ir[j], vxb,
-                                   vyb, prb, irb, plane, sign, d_b, fk);
+      const double dx = box.minimum_image_x(x[j] - xb);
+      const double dy = box.minimum_image_y(y[j] - yb);
+      const WallPair w = wall_pair<neumann>(m, two_mu_m, beta_max, dx, dy, x[j], y[j], vx[j], vy[j], pr[j], ir[j],
+                                            vxb, vyb, prb, irb, plane, nx, ny, d_b, fk);
       if (k < ke) {
         ax[j] += w.fx;
         ay[j] += w.fy;

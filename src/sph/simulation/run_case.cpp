@@ -23,6 +23,8 @@
 #include "sph/io/csv_writer.hpp"
 #include "sph/io/directory_lock.hpp"
 #include "sph/io/vtu_writer.hpp"
+#include "sph/observers/scene_observer.hpp"
+#include "sph/scenes/scene.hpp"
 #include "sph/simulation/observation.hpp"
 #include "sph/simulation/plot.hpp"
 #include "sph/simulation/simulation.hpp"
@@ -33,16 +35,6 @@ namespace sph {
 namespace fs = std::filesystem;
 
 namespace {
-
-const std::vector<std::string> timeseries_columns{
-    "t",           "wall_fx",          "wall_fy",           "tau",
-    "mu_ratio",    "kinetic_energy",   "momentum_x",        "momentum_y",
-    "density_deviation", "dissipation_nominal", "dissipation_total", "dissipation_theoretical",
-    "rightmost_fx", "rightmost_fy",    "rightmost_x",       "rightmost_vy",
-    "rightmost_v_series", "left_wall_fx", "left_wall_fy",   "wall_velocity",
-    "max_speed",   "profile_error"};
-
-const std::vector<std::string> profile_columns{"t", "x", "v_sph", "v_series", "particles"};
 
 /// Steps between two events of a schedule given in time units; 0 = never (but at the end).
 std::int64_t every_steps(double interval, double dt) {
@@ -95,57 +87,30 @@ class Progress {
   clock::time_point start_, shown_;
 };
 
-/// Everything written during the run, in one place.
+/// Everything written during the run, in one place: the scene's observer decides what.
 class RunWriter {
  public:
   RunWriter(const Simulation& sim, const fs::path& dir, std::optional<double> resume_time)
-      : sim_(sim), dir_(dir),
-        timeseries_(resume_time ? CsvWriter::resume(dir / "timeseries.csv", timeseries_columns, resume_time)
-                                : CsvWriter::create(dir / "timeseries.csv", timeseries_columns)),
-        profiles_(resume_time ? CsvWriter::resume(dir / "profiles.csv", profile_columns, resume_time)
-                              : CsvWriter::create(dir / "profiles.csv", profile_columns)),
+      : sim_(sim), dir_(dir), observer_(make_scene_observer(sim)),
+        timeseries_(resume_time ? CsvWriter::resume(dir / "timeseries.csv", observer_->timeseries_columns(), resume_time)
+                                : CsvWriter::create(dir / "timeseries.csv", observer_->timeseries_columns())),
         snapshots_(resume_time ? PvdCollection::resume(dir / "particles.pvd", resume_time)
                                : PvdCollection(dir / "particles.pvd")) {
-    const Particles& p = sim.particles();
-    const CaseConfig& c = sim.config();
-    edges_ = column_bin_edges(std::span<const double>(p.x.data(), p.n_fluid), c.domain.width,
-                              0.25 * resolution_of(c).column_spacing());
-    left_ = {c.walls.left_velocity, c.walls.ramp_time};
-    right_ = {c.walls.right_velocity, c.walls.ramp_time};
-  }
-
-  [[nodiscard]] double series(double x, double t) const {
-    const CaseConfig& c = sim_.config();
-    return couette_series_velocity(std::clamp(x, 0.0, c.domain.width), t, c.domain.width, c.fluid.viscosity, left_,
-                                   right_);
+    if (const auto columns = observer_->profile_columns(); !columns.empty())
+      profiles_.emplace(resume_time ? CsvWriter::resume(dir / "profiles.csv", columns, resume_time)
+                                    : CsvWriter::create(dir / "profiles.csv", columns));
   }
 
   void timeseries_row() {
-    const Observation o = observe(sim_);
-    const double t = o.t;
-    const double v_series_tracked = series(o.tracked_x, t);
-    const double V = right_wall_drives(sim_.config()) ? sim_.right_wall().velocity(t) : sim_.left_wall().velocity(t);
-    // RMS difference of the binned profile from the series solution, relative to the wall speed.
-    double sum2 = 0.0;
-    const auto bins = velocity_profile(sim_.particles(), edges_);
-    for (const auto& b : bins) sum2 += std::pow(b.v_mean - series(b.x, t), 2);
-    const double vmax = std::max(std::abs(sim_.left_wall().velocity(t)), std::abs(sim_.right_wall().velocity(t)));
-    const std::optional<double> profile_error =
-        vmax > 0.0 && !bins.empty() ? std::optional(std::sqrt(sum2 / static_cast<double>(bins.size())) / vmax)
-                                    : std::nullopt;
-    timeseries_.add(t).add(o.wall_force.x).add(o.wall_force.y).add(o.tau).add(o.mu_ratio).add(o.kinetic_energy);
-    timeseries_.add(o.momentum.x).add(o.momentum.y).add(o.density_deviation).add(o.dissipation_nominal);
-    timeseries_.add(o.dissipation_total).add(o.dissipation_theoretical).add(o.tracked_boundary_force.x);
-    timeseries_.add(o.tracked_boundary_force.y).add(o.tracked_x).add(o.tracked_vy).add(v_series_tracked);
-    timeseries_.add(o.left_wall_force.x).add(o.left_wall_force.y).add(V).add(o.max_speed).add(profile_error);
+    for (const std::optional<double>& value : observer_->timeseries_row(sim_, observe_flow(sim_))) timeseries_.add(value);
     timeseries_.end_row();
   }
 
   void profile_rows() {
-    const double t = sim_.time();
-    for (const auto& b : velocity_profile(sim_.particles(), edges_)) {
-      profiles_.add(t).add(b.x).add(b.v_mean).add(series(b.x, t)).add(b.count);
-      profiles_.end_row();
+    if (!profiles_) return;
+    for (const auto& row : observer_->profile_rows(sim_)) {
+      for (const std::optional<double>& value : row) profiles_->add(value);
+      profiles_->end_row();
     }
   }
 
@@ -153,28 +118,40 @@ class RunWriter {
     const Particles& p = sim_.particles();
     fs::create_directories(dir_ / "particles");
     std::vector<std::int32_t> kind(p.size());
-    for (std::size_t i = 0; i < p.size(); ++i) kind[i] = static_cast<std::int32_t>(p.kind[i]);
+    for (std::size_t i = 0; i < p.size(); ++i) kind[i] = p.kind_code(i);
+    // The local shear rate of the SPH velocity gradient and the paper's number with it, per
+    // fluid particle (0 on boundary particles): where the criterion says the flow is elastic.
+    const FlowObservation flow = observe_flow(sim_);
+    const CaseConfig& c = sim_.config();
+    std::vector<double> shear(p.size(), 0.0), ratio(p.size(), 0.0);
+    for (std::size_t i = 0; i < p.n_fluid; ++i) {
+      shear[i] = flow.shear_rate[i];
+      ratio[i] = local_ratio(c.fluid.viscosity, shear[i], c.fluid.stiffness);
+    }
     const std::string file = fmt::format("particles/{}.vtu", name);
     const OutputFields fields = density_and_pressure_for_output(sim_);
     write_vtu(dir_ / file, p.x, p.y,
               {VtuField::vector("velocity", p.vx, p.vy), VtuField::scalar("density", fields.rho),
-               VtuField::scalar("pressure", fields.p), VtuField::integer("kind", kind), VtuField::integer("id", p.id)},
+               VtuField::scalar("pressure", fields.p), VtuField::integer("kind", kind), VtuField::integer("id", p.id),
+               VtuField::scalar("shear_rate", shear), VtuField::scalar("ratio", ratio)},
               sim_.time());
     snapshots_.add(sim_.time(), file);
   }
 
   void flush() {
     timeseries_.sync();
-    profiles_.sync();
+    if (profiles_) profiles_->sync();
   }
+
+  void finish() { observer_->finish(sim_, dir_); }
 
  private:
   const Simulation& sim_;
   fs::path dir_;
-  CsvWriter timeseries_, profiles_;
+  std::unique_ptr<SceneObserver> observer_;
+  CsvWriter timeseries_;
+  std::optional<CsvWriter> profiles_;
   PvdCollection snapshots_;
-  std::vector<double> edges_;
-  WallRamp left_, right_;
 };
 
 /// The wall time recorded in run_time.json if it belongs to `step` (the checkpoint resumed
@@ -197,7 +174,8 @@ void prepare_directory(const fs::path& dir, const RunOptions& options) {
                                  dir.string(), dir.string()));
   if (options.overwrite && !options.resume)
     for (const char* stale :
-         {"summary.json", "checkpoint.bin", "run_time.json", "profiles.png", "particles.pvd", "failed_state.bin"})
+         {"summary.json", "checkpoint.bin", "run_time.json", "profiles.png", "particles.pvd", "failed_state.bin",
+          "profiles.csv", "centrelines.csv", "ghia.json"})
       fs::remove(dir / stale);
 }
 
@@ -222,8 +200,9 @@ nlohmann::json run_case(const CaseConfig& config, const RunOptions& options, std
   const fs::path dir = options.directory;
   const Advice advice = advise(config);
   if (!options.quiet) {
-    log << fmt::format("sphlab {} ({}) — plane Couette flow, {} fluid particles, {} threads\n", version_string,
-                       git_revision, couette_fluid_count(config), omp_get_max_threads());
+    log << fmt::format("sphlab {} ({}) — {}, {} fluid particles, {} threads\n", version_string, git_revision,
+                       scene_description(config.scene.type), make_scene(config).particles.n_fluid,
+                       omp_get_max_threads());
     log << format_advice(advice);
     log.flush();
   }
@@ -305,8 +284,10 @@ nlohmann::json run_case(const CaseConfig& config, const RunOptions& options, std
   progress.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   writer.flush();
+  writer.finish();
 
-  nlohmann::json summary = summarize_timeseries(config, read_csv(dir / "timeseries.csv"));
+  nlohmann::json summary = summarize_scene(config, read_csv(dir / "timeseries.csv"), dir);
+  summary["elastic_fraction"] = elastic_fraction(sim, observe_flow(sim));
   const std::int64_t steps_now = sim.step_index() - first;
   summary["particles"] = sim.particles().n_fluid;
   summary["boundary_particles"] = sim.particles().n_boundary();
@@ -327,7 +308,7 @@ nlohmann::json run_case(const CaseConfig& config, const RunOptions& options, std
   summary["resumed_from_step"] = resume_time ? nlohmann::json(first) : nlohmann::json(nullptr);
   write_file_atomically(dir / "summary.json", summary.dump(2) + "\n");
 
-  if (options.plot) {
+  if (options.plot && fs::exists(dir / "profiles.csv")) {
     const std::string message = plot_profiles(dir);
     if (!message.empty() && !options.quiet) log << message << "\n";
   }

@@ -2,8 +2,10 @@
 
 #include <omp.h>
 
+#include <array>
 #include <cmath>
 #include <optional>
+#include <stdexcept>
 
 #include "sph/core/error.hpp"
 #include "sph/simulation/pair_terms.hpp"
@@ -36,28 +38,24 @@ class TeamStages {
 
 }  // namespace
 
-Simulation::Simulation(const CaseConfig& config)
+Simulation::Simulation(const CaseConfig& config) : Simulation(config, make_scene(config)) {}
+
+Simulation::Simulation(const CaseConfig& config, SceneSetup setup)
     : config_(config),
+      scene_(config.scene.type),
       resolution_(resolution_of(config)),
-      periodic_{config.domain.length},
+      box_(setup.box),
+      typed_box_(setup.box.typed()),
+      walls_(std::move(setup.walls)),
       kernel_(make_kernel(config.kernel.type, resolution_.cutoff)),
       eos_{config.fluid.eos, config.fluid.stiffness, config.fluid.density, config.fluid.tait_gamma},
-      left_wall_{config.walls.left_velocity, config.walls.ramp_time},
-      right_wall_{config.walls.right_velocity, config.walls.ramp_time},
-      particles_(make_couette_lattice(config)),
-      neighbors_(resolution_.cutoff, config.neighbors.skin * resolution_.cutoff, periodic_,
-                 boundary_needs_density(config) ? particles_.size() : particles_.n_fluid),
+      particles_(std::move(setup.particles)),
+      neighbors_(resolution_.cutoff, config.neighbors.skin * resolution_.cutoff, box_,
+                 boundary_needs_density(config) ? particles_.size() : particles_.n_fluid, setup.rebuild),
       boundary_density_(boundary_needs_density(config)) {
-  // Track the fluid particle of the column next to the moving wall with the smallest y
-  // (the paper's "rightmost particle", Fig. 3 discussion); the left wall if only it moves.
-  const bool right_moves = config.walls.right_velocity != 0.0 || config.walls.left_velocity == 0.0;
-  std::size_t best = 0;
-  for (std::size_t i = 1; i < particles_.n_fluid; ++i) {
-    const double xi = particles_.x[i], xb = particles_.x[best];
-    const bool closer = right_moves ? xi > xb + 1e-9 : xi < xb - 1e-9;
-    if (closer || (std::abs(xi - xb) <= 1e-9 && particles_.y[i] < particles_.y[best])) best = i;
-  }
-  tracked_id_ = particles_.id[best];
+  for (std::size_t j = particles_.n_fluid; j < particles_.size(); ++j)
+    if (particles_.wall[j] < 0 || static_cast<std::size_t>(particles_.wall[j]) >= walls_.size())
+      throw std::invalid_argument("Simulation: a boundary particle names no wall of the scene");
   if (config.time.integrator == IntegratorType::velocity_verlet) {
     vx_half_.resize(particles_.n_fluid);
     vy_half_.resize(particles_.n_fluid);
@@ -66,7 +64,8 @@ Simulation::Simulation(const CaseConfig& config)
   p_over_rho2_.assign(n, 0.0);
   inv_rho_.assign(n, 0.0);
   wall_plane_.assign(n, 0.0);
-  wall_sign_.assign(n, 0.0);
+  wall_nx_.assign(n, 0.0);
+  wall_ny_.assign(n, 0.0);
   place_walls_in_team(0.0);
   rebuild_now();
   evaluate_state();
@@ -76,29 +75,29 @@ double Simulation::h() const {
   return std::visit([](const auto& k) { return k.h(); }, kernel_);
 }
 
-std::size_t Simulation::tracked_particle() const {
-  for (std::size_t i = 0; i < particles_.n_fluid; ++i)
-    if (particles_.id[i] == tracked_id_) return i;
+std::size_t Simulation::index_of_id(std::int32_t id) const {
+  for (std::size_t i = 0; i < particles_.size(); ++i)
+    if (particles_.id[i] == id) return i;
   return 0;
 }
 
 // ---- integrate, walls ------------------------------------------------------------------------
 
-void Simulation::integrate_in_team() {
+template <class TypedBox>
+void Simulation::integrate_in_team(const TypedBox box) {
   // No barrier at the end (nowait): the walls' loop that follows touches other particles, and
-  // the displacement check after it waits for both.
+  // the displacement check after it waits for both. A periodic direction wraps positions.
   Particles& p = particles_;
   const double dt = config_.time.dt;
   const std::size_t n = p.n_fluid;
-  const PeriodicY periodic = periodic_;
   switch (config_.time.integrator) {
     case IntegratorType::euler:
       // The paper's explicit (forward) Euler: positions move with the velocity at the
       // start of the step, then velocities take the acceleration of that same state.
 #pragma omp for schedule(static) nowait
       for (std::size_t i = 0; i < n; ++i) {
-        p.x[i] += dt * p.vx[i];
-        p.y[i] = periodic.wrap(p.y[i] + dt * p.vy[i]);
+        p.x[i] = box.wrap_x(p.x[i] + dt * p.vx[i]);
+        p.y[i] = box.wrap_y(p.y[i] + dt * p.vy[i]);
         p.vx[i] += dt * p.ax[i];
         p.vy[i] += dt * p.ay[i];
       }
@@ -109,8 +108,8 @@ void Simulation::integrate_in_team() {
       for (std::size_t i = 0; i < n; ++i) {
         p.vx[i] += dt * p.ax[i];
         p.vy[i] += dt * p.ay[i];
-        p.x[i] += dt * p.vx[i];
-        p.y[i] = periodic.wrap(p.y[i] + dt * p.vy[i]);
+        p.x[i] = box.wrap_x(p.x[i] + dt * p.vx[i]);
+        p.y[i] = box.wrap_y(p.y[i] + dt * p.vy[i]);
       }
       break;
     case IntegratorType::velocity_verlet:
@@ -120,8 +119,8 @@ void Simulation::integrate_in_team() {
       for (std::size_t i = 0; i < n; ++i) {
         vx_half_[i] = p.vx[i] + 0.5 * dt * p.ax[i];
         vy_half_[i] = p.vy[i] + 0.5 * dt * p.ay[i];
-        p.x[i] += dt * vx_half_[i];
-        p.y[i] = periodic.wrap(p.y[i] + dt * vy_half_[i]);
+        p.x[i] = box.wrap_x(p.x[i] + dt * vx_half_[i]);
+        p.y[i] = box.wrap_y(p.y[i] + dt * vy_half_[i]);
         p.vx[i] = vx_half_[i] + 0.5 * dt * p.ax[i];
         p.vy[i] = vy_half_[i] + 0.5 * dt * p.ay[i];
       }
@@ -140,16 +139,28 @@ void Simulation::finish_velocity_verlet_in_team() {
 }
 
 void Simulation::place_walls_in_team(double t) {
-  const double v_left = left_wall_.velocity(t), v_right = right_wall_.velocity(t);
-  const double s_left = left_wall_.displacement(t), s_right = right_wall_.displacement(t);
+  // Each wall's velocity and displacement at t, once; a translating wall's particles are placed
+  // from their initial positions by the exact displacement, a fixed wall's stay and carry V.
+  constexpr std::size_t kMaxWalls = 16;
+  std::array<Vec2, kMaxWalls> velocity{}, shift{};
+  std::array<bool, kMaxWalls> translating{};
+  const std::size_t n_walls = std::min(walls_.size(), kMaxWalls);
+  for (std::size_t w = 0; w < n_walls; ++w) {
+    velocity[w] = walls_[w].velocity(t);
+    shift[w] = walls_[w].displacement(t);
+    translating[w] = walls_[w].motion == WallMotion::translating;
+  }
   Particles& p = particles_;
-  const PeriodicY periodic = periodic_;
+  const Box box = box_;
 #pragma omp for schedule(static)
   for (std::size_t j = p.n_fluid; j < p.size(); ++j) {
-    const bool left = p.kind[j] == ParticleKind::left_wall;
-    p.y[j] = periodic.wrap(p.y_wall0[j] + (left ? s_left : s_right));
-    p.vx[j] = 0.0;
-    p.vy[j] = left ? v_left : v_right;
+    const auto w = static_cast<std::size_t>(p.wall[j]);
+    if (translating[w]) {
+      p.x[j] = box.wrap_x(p.x0[j] + shift[w].x);
+      p.y[j] = box.wrap_y(p.y0[j] + shift[w].y);
+    }
+    p.vx[j] = velocity[w].x;
+    p.vy[j] = velocity[w].y;
   }
 }
 
@@ -177,9 +188,10 @@ void Simulation::rebuild_lists() {
   pair_f_.resize(neighbors_.total_entries() + VerletList::kEntryPadding);
   const Particles& p = particles_;
   for (std::size_t j = p.n_fluid; j < p.size(); ++j) {
-    const bool left = p.kind[j] == ParticleKind::left_wall;
-    wall_plane_[j] = left ? 0.0 : config_.domain.width;  // d_i = x_i (left), L - x_i (right)
-    wall_sign_[j] = left ? 1.0 : -1.0;
+    const Wall& wall = walls_[static_cast<std::size_t>(p.wall[j])];
+    wall_plane_[j] = wall.plane();  // d_i = plane + n . x_i (eq. 8): x_i, L - x_i in the channel
+    wall_nx_[j] = wall.normal.x;
+    wall_ny_[j] = wall.normal.y;
   }
   row_guard_.resize(neighbors_.n_rows());
 }
@@ -236,11 +248,11 @@ void derive_range(const EquationOfState eos, const double m, double* __restrict 
                   const std::size_t last) {
 #pragma omp simd
   for (std::size_t i = first; i < last; ++i) {
-    const double r = m * rho[i];
+    const double r = summation_density(m, rho[i]);
     const double P = type == EosType::linear ? linear_eos(r, eos.K) : tait_eos(r, eos.rho0, eos.K, eos.gamma);
     rho[i] = r;
     p[i] = P;
-    p_over_rho2[i] = P / (r * r);
+    p_over_rho2[i] = pressure_over_rho2(P, r);
     inv_rho[i] = 1.0 / r;
   }
 }
@@ -260,65 +272,68 @@ void Simulation::derive_row(std::size_t r) {
   };
   derive(row.fluid_begin, row.fluid_end);
   if (boundary_density_) derive(row.boundary_begin, row.boundary_end);
-  // The guard's inputs: density deviation and fluid particles inside the channel.
+  // The guard's inputs: density deviation and fluid particles on the fluid side of every wall.
   const double* rho = p.rho.data();
   const double* x = p.x.data();
-  const double rho0 = config_.fluid.density, L = config_.domain.width;
+  const double* y = p.y.data();
+  const double rho0 = config_.fluid.density;
   double max_dev = 0.0;
   int inside = 1;
-#pragma omp simd reduction(max : max_dev) reduction(& : inside)
-  for (std::size_t i = row.fluid_begin; i < row.fluid_end; ++i) {
-    max_dev = std::max(max_dev, std::abs(rho[i] - rho0) / rho0);
-    inside &= static_cast<int>((x[i] > 0.0) & (x[i] < L));
+#pragma omp simd reduction(max : max_dev)
+  for (std::size_t i = row.fluid_begin; i < row.fluid_end; ++i) max_dev = std::max(max_dev, std::abs(rho[i] - rho0) / rho0);
+  for (const Wall& wall : walls_) {
+    const double plane = wall.plane(), nx = wall.normal.x, ny = wall.normal.y;
+#pragma omp simd reduction(& : inside)
+    for (std::size_t i = row.fluid_begin; i < row.fluid_end; ++i)
+      inside &= static_cast<int>(Wall::signed_wall_distance(plane, nx, ny, x[i], y[i]) > 0.0);
   }
   row_guard_[r] = {max_dev, inside != 0};
 }
 
-template <class Kernel>
-void Simulation::density_in_team(const Kernel& kernel_ref) {
+template <class Kernel, class TypedBox>
+void Simulation::density_in_team(const Kernel& kernel_ref, const TypedBox box) {
   const Kernel kernel = kernel_ref;
   Particles& p = particles_;
   const VerletList& nl = neighbors_;
-  const PeriodicY periodic = periodic_;
   const double rc2 = resolution_.cutoff * resolution_.cutoff, w0 = kernel.W(0.0);
   const bool bd = boundary_density_;
   const double* x = p.x.data();
   const double* y = p.y.data();
-  double* rho = p.rho.data();  // holds sum_j W_ij until derive_row
+  double* w_sum = p.rho.data();  // holds sum_j W_ij until derive_row turns it into rho (eq. 4)
   double* pf = pair_f_.data();
   const std::int32_t* j_of = nl.entries();
   const std::size_t n_rows = nl.n_rows();
 
   auto init_row = [&](std::size_t r) {
     const VerletList::Row& row = nl.row(r);
-    for (std::size_t i = row.fluid_begin; i < row.fluid_end; ++i) rho[i] = w0;  // the particle itself
+    for (std::size_t i = row.fluid_begin; i < row.fluid_end; ++i) w_sum[i] = w0;  // the particle itself
     if (bd)
-      for (std::size_t i = row.boundary_begin; i < row.boundary_end; ++i) rho[i] = w0;
+      for (std::size_t i = row.boundary_begin; i < row.boundary_end; ++i) w_sum[i] = w0;
   };
   auto do_row = [&](std::size_t r) {
     const VerletList::Row& row = nl.row(r);
     for (std::size_t i = row.fluid_begin; i < row.fluid_end; ++i)
-      rho[i] += density_pairs(kernel, periodic, rc2, x[i], y[i], x, y, rho, pf, j_of, nl.begin(i),
-                              bd ? nl.end(i) : nl.fluid_end(i), nl.end(i));
+      w_sum[i] += density_pairs(kernel, box, rc2, x[i], y[i], x, y, w_sum, pf, j_of, nl.begin(i),
+                                bd ? nl.end(i) : nl.fluid_end(i), nl.end(i));
     for (std::size_t i = row.boundary_begin; i < row.boundary_end; ++i) {
       const double sum =
-          density_pairs(kernel, periodic, rc2, x[i], y[i], x, y, rho, pf, j_of, nl.begin(i), nl.end(i), nl.end(i));
-      if (bd) rho[i] += sum;
+          density_pairs(kernel, box, rc2, x[i], y[i], x, y, w_sum, pf, j_of, nl.begin(i), nl.end(i), nl.end(i));
+      if (bd) w_sum[i] += sum;
     }
   };
   for_rows_by_parity(n_rows, init_row, do_row, [this](std::size_t r) { derive_row(r); });
 }
 
-void Simulation::forces_in_team() {
+template <class TypedBox>
+void Simulation::forces_in_team(const TypedBox box) {
   Particles& p = particles_;
   const VerletList& nl = neighbors_;
-  const ForceArrays a{p.x.data(),         p.y.data(),        p.vx.data(),         p.vy.data(),
-                      p_over_rho2_.data(), inv_rho_.data(),   pair_f_.data(),      wall_plane_.data(),
-                      wall_sign_.data(),   p.wall_distance.data(), p.ax.data(),   p.ay.data(),
-                      nl.entries()};
+  const ForceArrays a{p.x.data(),      p.y.data(),       p.vx.data(),         p.vy.data(),   p_over_rho2_.data(),
+                      inv_rho_.data(), pair_f_.data(),   wall_plane_.data(),  wall_nx_.data(), wall_ny_.data(),
+                      p.wall_distance.data(), p.ax.data(), p.ay.data(), nl.entries()};
   const double mu = mu0();  // eq. (10): mu_i = mu_j = mu0
-  const ForceConstants c{periodic_, p.mass, p.mass * (mu + mu), config_.walls.beta_max,
-                         config_.walls.pressure == WallPressure::neumann};
+  const ForceConstants<TypedBox> c{box, p.mass, p.mass * (mu + mu), config_.walls.beta_max,
+                                   config_.walls.pressure == WallPressure::neumann};
   const double gx = config_.fluid.body_force[0], gy = config_.fluid.body_force[1];
   const std::size_t n_rows = nl.n_rows();
 
@@ -354,13 +369,13 @@ void Simulation::forces_in_team() {
 void Simulation::evaluate_state_in_team() {
   TeamStages stages(timers_);
   std::visit(
-      [&](const auto& kernel) {
+      [&](const auto& kernel, const auto box) {
         stages.start(Stage::density);
-        density_in_team(kernel);
+        density_in_team(kernel, box);
+        stages.start(Stage::forces);
+        forces_in_team(box);
       },
-      kernel_);
-  stages.start(Stage::forces);
-  forces_in_team();
+      kernel_, typed_box_);
   stages.stop();
 }
 
@@ -383,7 +398,7 @@ void Simulation::compute_density() {
   {
     TeamStages stages(timers_);
     stages.start(Stage::density);
-    std::visit([&](const auto& kernel) { density_in_team(kernel); }, kernel_);
+    std::visit([&](const auto& kernel, const auto box) { density_in_team(kernel, box); }, kernel_, typed_box_);
     stages.stop();
   }
 }
@@ -393,7 +408,7 @@ void Simulation::compute_forces() {
   {
     TeamStages stages(timers_);
     stages.start(Stage::forces);
-    forces_in_team();
+    std::visit([&](const auto box) { forces_in_team(box); }, typed_box_);
     stages.stop();
   }
 }
@@ -417,7 +432,7 @@ void Simulation::step() {
   {
     TeamStages stages(timers_);
     stages.start(Stage::integrate);
-    integrate_in_team();
+    std::visit([&](const auto box) { integrate_in_team(box); }, typed_box_);
     stages.start(Stage::walls);
     place_walls_in_team(t);
     stages.start(Stage::neighbors);

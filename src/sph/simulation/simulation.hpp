@@ -1,5 +1,6 @@
 #pragma once
-// The state of one Couette run and its step pipeline (STYLE 5, 6):
+// The state of one run and its step pipeline (STYLE 5, 6). The geometry comes from a scene
+// (scenes/scene.hpp: particles, box, walls, rebuild policy); Simulation knows none of it:
 //   integrate -> place walls -> neighbour upkeep -> density (+ pressure) -> forces -> guard.
 // Forces never move particles; the integrator does; the wall ramp is a function of time;
 // observation (observation.hpp) reads the state and never changes it.
@@ -14,22 +15,26 @@
 #include <string>
 #include <vector>
 
-#include "sph/core/periodic.hpp"
+#include "sph/boundary/wall.hpp"
+#include "sph/core/box.hpp"
 #include "sph/core/vec2.hpp"
 #include "sph/kernels/kernel.hpp"
 #include "sph/neighbors/verlet_list.hpp"
 #include "sph/particles/couette_lattice.hpp"
 #include "sph/particles/particles.hpp"
 #include "sph/physics/equation_of_state.hpp"
+#include "sph/scenes/scene.hpp"
 #include "sph/simulation/case_config.hpp"
 #include "sph/simulation/stage_timers.hpp"
-#include "sph/simulation/wall_drive.hpp"
 
 namespace sph {
 
 class Simulation {
  public:
+  /// The case's scene (make_scene), then the state at t = 0.
   explicit Simulation(const CaseConfig& config);
+  /// A given setup (particles, box, walls): what a scene returns, or a test's own.
+  Simulation(const CaseConfig& config, SceneSetup setup);
 
   /// Advances one time step of size time.dt.
   void step();
@@ -39,10 +44,10 @@ class Simulation {
   [[nodiscard]] const AnyKernel& kernel() const { return kernel_; }
   [[nodiscard]] const VerletList& neighbors() const { return neighbors_; }
   [[nodiscard]] const Resolution& resolution() const { return resolution_; }
-  [[nodiscard]] const PeriodicY& periodic() const { return periodic_; }
+  [[nodiscard]] const Box& box() const { return box_; }
+  [[nodiscard]] const Walls& walls() const { return walls_; }
+  [[nodiscard]] SceneType scene() const { return scene_; }
   [[nodiscard]] const EquationOfState& eos() const { return eos_; }
-  [[nodiscard]] const WallDrive& left_wall() const { return left_wall_; }
-  [[nodiscard]] const WallDrive& right_wall() const { return right_wall_; }
   [[nodiscard]] const StageTimers& timers() const { return timers_; }
   [[nodiscard]] double time() const { return static_cast<double>(step_index_) * config_.time.dt; }
   [[nodiscard]] std::int64_t step_index() const { return step_index_; }
@@ -50,9 +55,8 @@ class Simulation {
   [[nodiscard]] double mu0() const { return config_.fluid.density * config_.fluid.viscosity; }
   /// Largest |rho - rho0|/rho0 over fluid particles at the last density evaluation.
   [[nodiscard]] double max_density_deviation() const { return max_density_deviation_; }
-  /// Index (in the current order) of the fluid particle tracked next to the moving wall.
-  [[nodiscard]] std::size_t tracked_particle() const;
-  [[nodiscard]] std::int32_t tracked_particle_id() const { return tracked_id_; }
+  /// Index (in the current order) of the particle with lattice id `id`.
+  [[nodiscard]] std::size_t index_of_id(std::int32_t id) const;
 
   /// Restores a saved state (checkpoint): particles sorted as saved, at the given step.
   void restore(Particles particles, std::int64_t step_index);
@@ -84,12 +88,14 @@ class Simulation {
 
   // Each *_in_team function is called by every thread of a parallel region (or outside one,
   // by a single thread) and shares its loops among them.
-  void integrate_in_team();
+  template <class TypedBox>
+  void integrate_in_team(TypedBox box);
   void finish_velocity_verlet_in_team();
   void place_walls_in_team(double t);
-  template <class Kernel>
-  void density_in_team(const Kernel& kernel);
-  void forces_in_team();
+  template <class Kernel, class TypedBox>
+  void density_in_team(const Kernel& kernel, TypedBox box);
+  template <class TypedBox>
+  void forces_in_team(TypedBox box);
   void derive_row(std::size_t row);  ///< rho, P, P/rho^2, 1/rho of one row's particles
   void evaluate_state_in_team();     ///< density, pressure, forces at the current positions
   void evaluate_state();
@@ -98,11 +104,13 @@ class Simulation {
   void guard();        ///< the cheap every-step check; the full diagnosis when it trips
 
   CaseConfig config_;
+  SceneType scene_;
   Resolution resolution_;
-  PeriodicY periodic_;
+  Box box_;
+  AnyBox typed_box_;
+  Walls walls_;
   AnyKernel kernel_;
   EquationOfState eos_;
-  WallDrive left_wall_, right_wall_;
   Particles particles_;
   VerletList neighbors_;
   StageTimers timers_;
@@ -110,11 +118,10 @@ class Simulation {
   std::vector<double> resort_scratch_;
   std::vector<double, HugePageAllocator<double>> pair_f_;  ///< (1/r) dW/dr of each listed pair, 0 beyond r_c
   std::vector<double> p_over_rho2_, inv_rho_;
-  std::vector<double> wall_plane_, wall_sign_;  ///< boundary j: d_i = plane_j + sign_j x_i (eq. 8)
+  std::vector<double> wall_plane_, wall_nx_, wall_ny_;  ///< boundary j: d_i = plane_j + n_j . x_i (eq. 8)
   std::vector<RowGuard> row_guard_;
   bool boundary_density_ = false;  ///< boundary particles take a summation density
   std::int64_t step_index_ = 0;
-  std::int32_t tracked_id_ = -1;
   double max_density_deviation_ = 0.0;
 };
 

@@ -1,5 +1,7 @@
 #include "sph/study/study_cases.hpp"
 
+#include "sph/scenes/scene_defaults.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -75,9 +77,15 @@ std::string run_directory_name(const std::vector<StudyAssignment>& parameters) {
 }
 
 CaseConfig resolve_case(const StudySpec& spec, const StudyCase& study_case) {
-  CaseConfig config = spec.base ? load_case_file(spec.base->string()) : CaseConfig{};
-  for (const StudyAssignment& a : spec.set) apply_override(config, a.assignment());
-  for (const StudyAssignment& a : study_case.parameters) apply_override(config, a.assignment());
+  // The case starts from the defaults of the scene the study names (in [study.set], the grid or
+  // the base file), as `sphlab run --set scene.type=...` does.
+  std::vector<std::string> assignments;
+  for (const StudyAssignment& a : spec.set) assignments.push_back(a.assignment());
+  for (const StudyAssignment& a : study_case.parameters) assignments.push_back(a.assignment());
+  const std::optional<SceneType> scene = scene_named_by(assignments);
+  CaseConfig config = spec.base ? load_case_file(spec.base->string(), scene)
+                                : scene_defaults(scene.value_or(SceneType::couette));
+  for (const std::string& a : assignments) apply_override(config, a);
   validate_case(config, fmt::format("{} case {} ({})", spec.source, study_case.index + 1, study_case.directory));
   return config;
 }
