@@ -5,6 +5,7 @@
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
+#include "sph/scenes/scene.hpp"
 #include "sph/simulation/run_case.hpp"
 
 namespace {
@@ -16,20 +17,47 @@ struct RunArguments {
   bool allow_unstable = false, overwrite = false, no_plot = false, quiet = false;
 };
 
+std::string num(const nlohmann::json& j) {
+  return j.is_number() ? fmt::format("{:.5g}", j.get<double>()) : std::string("n/a");
+}
+
 void print_summary(const nlohmann::json& s, const std::string& dir) {
-  const auto& ev = s["effective_viscosity"];
   std::cout << fmt::format("summary ({}/summary.json):\n", dir);
-  std::cout << fmt::format("  mu/mu0           {:.6g} +- {} over t = {:g} .. {:g} ({}{})\n", ev.value("mean", 0.0),
-                           ev.contains("stderr") && !ev["stderr"].is_null() ? fmt::format("{:.2g}", ev["stderr"].get<double>())
-                                                                            : std::string("n/a"),
-                           ev["window"]["t_begin"].get<double>(), ev["window"]["t_end"].get<double>(),
-                           ev["window"]["method"].get<std::string>(),
-                           ev["window"]["steady"].get<bool>() ? "" : "; NOT steady: " + ev["window"]["reason"].get<std::string>());
-  auto num = [](const nlohmann::json& j) { return j.is_null() ? std::string("n/a") : fmt::format("{:.5g}", j.get<double>()); };
-  std::cout << fmt::format("  dissipation      nominal {} total {} theoretical {}\n", num(s["dissipation"]["nominal"]),
-                           num(s["dissipation"]["total"]), num(s["dissipation"]["theoretical"]));
-  std::cout << fmt::format("  rightmost particle: velocity error {} (relative), boundary force ({}, {})\n",
-                           num(s["rightmost_velocity_error"]), num(s["rightmost_force"]["x"]), num(s["rightmost_force"]["y"]));
+  const auto& ev = s["effective_viscosity"];
+  if (ev.is_object() && ev.contains("window")) {
+    const auto& w = ev["window"];
+    const bool steady = !w.contains("steady") || !w["steady"].is_boolean() || w["steady"].get<bool>();
+    std::cout << fmt::format("  mu/mu0           {} +- {} over t = {:g} .. {:g} ({}{})\n", num(ev.value("mean", nlohmann::json())),
+                             ev.contains("stderr") && ev["stderr"].is_number() ? fmt::format("{:.2g}", ev["stderr"].get<double>())
+                                                                                : std::string("n/a"),
+                             w.value("t_begin", 0.0), w.value("t_end", 0.0), ev.value("method", w.value("method", std::string())),
+                             steady ? "" : "; NOT steady: " + w.value("reason", std::string()));
+  } else {
+    std::cout << "  mu/mu0           n/a (this scene defines no effective viscosity)\n";
+  }
+  if (s.contains("dissipation"))
+    std::cout << fmt::format("  dissipation      nominal {} total {} theoretical {}\n", num(s["dissipation"]["nominal"]),
+                             num(s["dissipation"]["total"]), num(s["dissipation"]["theoretical"]));
+  if (s.contains("rightmost_force"))
+    std::cout << fmt::format("  rightmost particle: velocity error {} (relative), boundary force ({}, {})\n",
+                             num(s["rightmost_velocity_error"]), num(s["rightmost_force"]["x"]), num(s["rightmost_force"]["y"]));
+  if (s.contains("centreline_velocity"))
+    std::cout << fmt::format("  centreline       {} (Newtonian {})\n", num(s["centreline_velocity"]["measured"]),
+                             num(s["centreline_velocity"]["newtonian"]));
+  if (s.contains("ratio_crosses_3e-3_at"))
+    std::cout << fmt::format("  nu0*gamma_dot/K  {} at t = 0, crosses 3e-3 at t = {}\n", num(s["ratio_initial"]),
+                             num(s["ratio_crosses_3e-3_at"]));
+  if (s.contains("ghia") && s["ghia"].is_object()) {
+    const auto& g = s["ghia"];
+    if (g["reference_re"].is_number())
+      std::cout << fmt::format("  Ghia et al. Re = {}: u rms {} max {}, v rms {} max {} (units of U)\n", num(g["reference_re"]),
+                               num(g["u_rms"]), num(g["u_max_error"]), num(g["v_rms"]), num(g["v_max_error"]));
+    else
+      std::cout << fmt::format("  Ghia et al.      {}\n", g.value("note", std::string()));
+  }
+  if (s.contains("elastic_fraction"))
+    std::cout << fmt::format("  elastic fraction {} of the fluid particles have a local nu0*gamma_dot/K <= 3e-3\n",
+                             num(s["elastic_fraction"]));
   std::cout << fmt::format("  {} fluid particles, {} steps, {:.3g} s, {} ns per particle-step\n",
                            s["particles"].get<std::size_t>(), s["steps"].get<long>(), s["wall_seconds"].get<double>(),
                            num(s["ns_per_particle_step"]));
@@ -47,7 +75,7 @@ int run(const RunArguments& a) {
     options.resume = true;
   } else {
     config = sphlab_cli::load_case(a.case_file, a.sets);
-    options.directory = a.out.empty() ? std::string("runs/couette") : a.out;
+    options.directory = a.out.empty() ? "runs/" + std::string(sph::scene_name(config.scene.type)) : a.out;
   }
   options.allow_unstable = a.allow_unstable;
   options.overwrite = a.overwrite;

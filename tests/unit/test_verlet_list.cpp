@@ -33,7 +33,7 @@ std::set<std::pair<int, int>> brute_force(const sph::Particles& p, double radius
   for (std::size_t i = 0; i < p.size(); ++i)
     for (std::size_t j = 0; j < p.size(); ++j) {
       if (i == j) continue;
-      const double dx = p.x[i] - p.x[j], dy = py.minimum_image_y(p.y[i] - p.y[j]);
+      const double dx = py.minimum_image_x(p.x[i] - p.x[j]), dy = py.minimum_image_y(p.y[i] - p.y[j]);
       if (dx * dx + dy * dy < radius * radius) pairs.insert({p.id[i], p.id[j]});
     }
   return pairs;
@@ -43,7 +43,7 @@ std::set<std::pair<int, int>> from_list(const sph::Particles& p, const sph::Verl
   std::set<std::pair<int, int>> pairs;
   for (std::size_t i = 0; i < list.n_centres(); ++i)
     for (const auto j : list.neighbors_of(i)) {
-      const double dx = p.x[i] - p.x[j], dy = list.box().minimum_image_y(p.y[i] - p.y[j]);
+      const double dx = list.box().minimum_image_x(p.x[i] - p.x[j]), dy = list.box().minimum_image_y(p.y[i] - p.y[j]);
       if (dx * dx + dy * dy < radius * radius) pairs.insert({p.id[i], p.id[j]});
     }
   return pairs;
@@ -57,6 +57,70 @@ std::vector<std::size_t> rows_of(const sph::VerletList& list, std::size_t n) {
     for (std::size_t i = list.row(r).boundary_begin; i < list.row(r).boundary_end; ++i) row[i] = r;
   }
   return row;
+}
+
+/// Each pair once in the half lists (owner and neighbour), as ids.
+std::set<std::pair<int, int>> half_pairs(const sph::Particles& p, const sph::VerletList& list, bool& duplicate) {
+  std::set<std::pair<int, int>> pairs;
+  duplicate = false;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t k = list.begin(i); k < list.end(i); ++k) {
+      const auto j = static_cast<std::size_t>(list.entries()[k]);
+      const auto key = std::minmax(p.id[i], p.id[j]);
+      duplicate = duplicate || !pairs.insert({key.first, key.second}).second;
+    }
+  return pairs;
+}
+
+TEST(VerletList, EveryPeriodicityMatchesBruteForceAndListsEachPairOnce) {
+  // The box of each scene: periodic in x, in y, in both, and open, with sides that give one,
+  // three and many cell columns (a periodic x of fewer than 3 columns is a single column).
+  for (const sph::Box box : {sph::Box::periodic_in_x(7.0), sph::Box::periodic_in_y(7.0),
+                             sph::Box::periodic_in_xy(7.0, 5.0), sph::Box::periodic_in_xy(3.3, 2.5),
+                             sph::Box::periodic_in_xy(2.4, 9.0), sph::Box::open()}) {
+    sph::Particles p = random_particles(700, box.periodic_x() ? box.lx : 6.0, box.periodic_y() ? box.ly : 5.0, 3);
+    sph::VerletList list(1.0, 0.15, box, p.size());
+    list.rebuild(p);
+    const std::string name = std::string(sph::periodicity_name(box.periodicity)) + " " + std::to_string(box.lx);
+    EXPECT_EQ(from_list(p, list, 1.15), brute_force(p, 1.15, box)) << name;
+    bool duplicate = true;
+    const auto halves = half_pairs(p, list, duplicate);
+    EXPECT_FALSE(duplicate) << name;
+    EXPECT_EQ(2 * halves.size(), brute_force(p, 1.15, box).size()) << name;
+    // Rows of one parity share no particle (the pair loops' schedule).
+    const auto row = rows_of(list, p.size());
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (std::size_t k = list.begin(i); k < list.end(i); ++k) {
+        const std::size_t ri = row[i], rj = row[static_cast<std::size_t>(list.entries()[k])];
+        ASSERT_TRUE(ri == rj || (ri + 1) % list.n_rows() == rj) << name;
+      }
+  }
+}
+
+TEST(VerletList, MaxDisplacementPolicyRebuildsBeforeAPairIsMissed) {
+  // Particles drift in a doubly periodic box; while the bound says "no rebuild", the stale
+  // lists hold every pair within r_c.
+  const sph::Box box = sph::Box::periodic_in_xy(6.0, 6.0);
+  sph::Particles p = random_particles(500, 6.0, 6.0, 12);
+  const sph::Particles start = p;
+  sph::VerletList list(1.0, 0.2, box, p.size());
+  list.rebuild(p);
+  int stale_checks = 0;
+  for (int step = 1; step <= 60; ++step) {
+    for (std::size_t i = 0; i < p.size(); ++i) {  // by id: a rebuild re-sorts the particles
+      const auto k = static_cast<std::size_t>(p.id[i]);
+      const double a = 0.37 * static_cast<double>(k);
+      p.x[i] = box.wrap_x(start.x[k] + 0.004 * step * std::cos(a));
+      p.y[i] = box.wrap_y(start.y[k] + 0.004 * step * std::sin(a));
+    }
+    if (list.needs_rebuild(p)) {
+      list.rebuild(p);
+      continue;
+    }
+    ++stale_checks;
+    EXPECT_EQ(from_list(p, list, 1.0), brute_force(p, 1.0, box)) << "step " << step;
+  }
+  EXPECT_GT(stale_checks, 10);
 }
 
 TEST(VerletList, FindsExactlyTheBruteForcePairsWithPeriodicWrap) {

@@ -4,29 +4,18 @@ namespace sph {
 
 namespace {
 
-/// The field's unit-box benchmark (Adami, Hu & Adams 2013; PySPH's examples): L = 1, U = 1,
-/// Re = U L / nu0 = 100, rho0 = 1, c0 = 10 U (K = c0^2 = 100), 50 x 50 particles on a square
-/// lattice, h = dx with the quintic kernel (support r_c = 3 h), m = rho0 dx^2, and the CFL limit
-/// 0.25 h / c0 as the time step.
-CaseConfig unit_box_benchmark(SceneType type) {
+/// The paper's fluid and resolution (a = 0.3, r_c = 1, rho0 = 12.78, nu0 = 1, K = 1.625, dt =
+/// 0.02) on a square box: a square lattice of spacing a has the paper's rho0 with
+/// m = rho0 a^2 = 1.1502 (the paper's m = 1 belongs to its hexagonal lattice).
+CaseConfig paper_square_box(SceneType type, double side) {
   CaseConfig c;
   c.scene.type = type;
-  c.scene.velocity = 1.0;
   c.scene.lattice = LatticeType::square;
-  c.domain.width = 1.0;
-  c.domain.length = 1.0;
-  c.domain.spacing = 0.02;
-  c.domain.reference_spacing = 0.02;
-  c.domain.lattice = LatticePlacement::centred;
-  c.kernel.cutoff = 0.06;
-  c.fluid.density = 1.0;
-  c.fluid.particle_mass = 1.0 * 0.02 * 0.02;
-  c.fluid.viscosity = 0.01;
-  c.fluid.stiffness = 100.0;
+  c.domain.width = side;
+  c.domain.length = side;
+  c.fluid.particle_mass = c.fluid.density * c.domain.spacing * c.domain.spacing;
   c.walls.left_velocity = 0.0;
   c.walls.right_velocity = 0.0;
-  c.time.dt = 5e-4;
-  c.neighbors.skin = 0.1;
   return c;
 }
 
@@ -45,21 +34,45 @@ CaseConfig scene_defaults(SceneType type) {
       return c;
     }
     case SceneType::taylor_green: {
-      CaseConfig c = unit_box_benchmark(type);
+      // The paper's fluid in a box of side 9 (30 x 30 particles), U = 0.2 as the Couette V0:
+      // nu0 gamma_dot / K = 0.086 (Newtonian by the paper's criterion), Re = 1.8. The kinetic
+      // energy decays as exp(-16 pi^2 nu0 t / L^2) = exp(-1.95 t): t = 2 leaves 2% of it.
+      CaseConfig c = paper_square_box(type, 9.0);
+      c.scene.velocity = 0.2;
       c.time.end = 2.0;
-      c.output.every = 0.01;
+      c.output.every = 0.02;
       c.output.profiles_every = 0.0;
       c.output.snapshots_every = 0.5;
       c.output.checkpoint_every = 1.0;
       return c;
     }
     case SceneType::cavity: {
-      CaseConfig c = unit_box_benchmark(type);
-      c.time.end = 30.0;
+      // Ghia et al.'s cavity at Re = U L / nu0 = 100 in the field's unit box: L = 1, U = 1,
+      // nu0 = 0.01, rho0 = 1, 50 x 50 particles, h = dx with the quintic kernel (r_c = 3 dx),
+      // m = rho0 dx^2. The field's c0 = 10 U (K = 100) stops unstable at t < 2 in plain SPH
+      // (docs/flows/README.md); c0 = 5 U (K = 25, Ma = 0.2) with dt = 0.25 h / c0 / 4 runs.
+      CaseConfig c;
+      c.scene.type = type;
+      c.scene.velocity = 1.0;
+      c.scene.lattice = LatticeType::square;
+      c.domain.width = 1.0;
+      c.domain.length = 1.0;
+      c.domain.spacing = 0.02;
+      c.domain.reference_spacing = 0.02;
+      c.kernel.cutoff = 0.06;
+      c.fluid.density = 1.0;
+      c.fluid.particle_mass = 0.02 * 0.02;
+      c.fluid.viscosity = 0.01;
+      c.fluid.stiffness = 25.0;
+      c.walls.left_velocity = 0.0;
+      c.walls.right_velocity = 0.0;
+      c.time.dt = 2.5e-4;
+      c.time.end = 15.0;
+      c.neighbors.skin = 0.1;
       c.output.every = 0.1;
       c.output.profiles_every = 0.0;
       c.output.snapshots_every = 5.0;
-      c.output.checkpoint_every = 10.0;
+      c.output.checkpoint_every = 5.0;
       return c;
     }
   }
