@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "cli_common.hpp"
+#include "sph/scenes/scene.hpp"
 #include "command_registry.hpp"
 #include "sph/analysis/advice.hpp"
 #include "sph/analysis/prediction.hpp"
@@ -38,11 +39,18 @@ const sphlab_cli::CommandRegistration registration(20, [](CLI::App& app) -> std:
   cmd->add_option("--measured", args->measured, "measured curves to predict from (default data/measured_mu_ratio.csv)");
   return [args] {
     const sph::CaseConfig config = sphlab_cli::load_case(args->case_file, args->sets);
-    std::cout << fmt::format("sphlab advise — {} fluid particles\n", sph::couette_fluid_count(config));
+    std::cout << fmt::format("sphlab advise — {}, {} fluid particles\n", sph::scene_description(config.scene.type),
+                             sph::make_scene(config).particles.n_fluid);
     const sph::Advice advice = sph::advise(config);
     std::cout << sph::format_advice(advice);
     const auto path = measured_curves_path(args->measured);
-    if (std::filesystem::exists(path)) {
+    if (config.scene.type != sph::SceneType::couette) {
+      // The shipped curves are the paper's Couette Fig. 5; docs/flows/README.md measures
+      // whether the same number predicts the other flows.
+      std::cout << fmt::format("prediction: none for {} (the shipped curves are Couette's, paper Fig. 5; "
+                               "docs/flows/README.md says how far nu0*gamma_dot/K carries over)\n",
+                               sph::scene_name(config.scene.type));
+    } else if (std::filesystem::exists(path)) {
       std::cout << sph::format_prediction(sph::load_measured_curves(path), config.fluid.stiffness, advice.ratio,
                                           advice.v_max, advice.shear_rate, config.fluid.viscosity);
     } else {

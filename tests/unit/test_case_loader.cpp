@@ -76,7 +76,10 @@ void expect_same(const CaseConfig& a, const CaseConfig& b) {
 // ---- the key table ----
 
 TEST(CaseKeys, TableHoldsExactlyTheDocumentedKeys) {
-  const std::vector<std::string> expected{"domain.width",
+  const std::vector<std::string> expected{"scene.type",
+                                          "scene.velocity",
+                                          "scene.lattice",
+                                          "domain.width",
                                           "domain.length",
                                           "domain.spacing",
                                           "domain.reference_spacing",

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sph/io/atomic_file.hpp"
+#include "sph/scenes/scene.hpp"
 
 namespace sph {
 
@@ -36,7 +37,10 @@ std::vector<std::string> results_columns(const std::vector<std::string>& paramet
   std::vector<std::string> columns = parameter_keys;
   for (const char* c : {"ratio", "mu_ratio", "mu_ratio_stderr", "steady", "dissipation_nominal", "dissipation_total",
                         "dissipation_theoretical", "wall_seconds", "particles", "steps", "ns_per_particle_step",
-                        "window_t_begin", "window_t_end", "status", "run_dir"})
+                        "window_t_begin", "window_t_end", "status", "run_dir",
+                        // the scenes' own (issue 11), after the Couette columns of earlier studies
+                        "scene", "reynolds", "mach", "elastic_fraction", "ratio_crosses_3e-3_at", "ghia_u_rms",
+                        "ghia_v_rms", "ghia_u_max_error", "ghia_v_max_error"})
     columns.emplace_back(c);
   return columns;
 }
@@ -83,6 +87,13 @@ std::string results_csv(const StudySpec& spec, const std::vector<StudyCase>& cas
     cells.push_back(number_cell(at_path(ev, {"window", "t_end"})));
     cells.push_back(status);
     cells.push_back(c.directory);
+    cells.push_back(std::string(scene_name(config.scene.type)));
+    cells.push_back(number_cell(at_path(s, {"reynolds"})));
+    cells.push_back(number_cell(at_path(s, {"mach"})));
+    cells.push_back(number_cell(at_path(s, {"elastic_fraction"})));
+    cells.push_back(number_cell(at_path(s, {"ratio_crosses_3e-3_at"})));
+    for (const char* key : {"u_rms", "v_rms", "u_max_error", "v_max_error"})
+      cells.push_back(number_cell(at_path(s, {"ghia", key})));
     for (std::size_t k = 0; k < cells.size(); ++k) text += (k ? "," : "") + cells[k];
     text += '\n';
   }
