@@ -13,6 +13,7 @@ option(SPHLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(SPHLAB_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(SPHLAB_NATIVE "Tune for the build machine (-march=native)" ON)
 option(SPHLAB_BENCH "Build the Google Benchmark program" ON)
+option(SPHLAB_PYTHON "Build the Python module sphlab (pybind11), where Python 3 and pybind11 are found" ON)
 
 find_package(OpenMP REQUIRED)
 find_package(fmt REQUIRED)
@@ -65,6 +66,60 @@ if(MPI_CXX_FOUND)
   target_compile_definitions(sphlab PRIVATE SPHLAB_HAVE_MPI=1)
 endif()
 
+# ---- the Python module (python/sphlab, docs/python.md): build/python/sphlab, PYTHONPATH=build/python ----
+# Debian's interpreter first (it has python3-numpy, -pandas, -matplotlib); another one (pyenv,
+# a venv) on PATH may lack them. -DPython_EXECUTABLE=... chooses another.
+include(GNUInstallDirs)
+set(SPHLAB_PYTHON_BUILT OFF)
+if(SPHLAB_PYTHON)
+  if(NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python COMPONENTS Interpreter Development.Module)
+  if(Python_FOUND)
+    set(PYBIND11_FINDPYTHON ON)
+    find_package(pybind11 CONFIG QUIET)
+  endif()
+  if(Python_FOUND AND pybind11_FOUND)
+    set(SPHLAB_PYTHON_BUILT ON)
+    set(SPHLAB_PYTHON_BUILD_DIR ${CMAKE_BINARY_DIR}/python)
+    set(SPHLAB_PYTHON_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages CACHE STRING
+        "where cmake --install puts the packages sphlab and sphlab_plots (relative to the prefix)")
+    # The library goes into a shared module: position-independent code (no change of values).
+    set_target_properties(sphlab_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    pybind11_add_module(_sphlab ${CMAKE_SOURCE_DIR}/python/sphlab/_sphlab.cpp)
+    target_link_libraries(_sphlab PRIVATE sphlab_lib)
+    add_dependencies(_sphlab sphlab)
+    target_compile_definitions(_sphlab PRIVATE SPHLAB_BUILD_EXE="$<TARGET_FILE:sphlab>"
+                               SPHLAB_INSTALLED_EXE="${CMAKE_INSTALL_FULL_BINDIR}/sphlab")
+    set_target_properties(_sphlab PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${SPHLAB_PYTHON_BUILD_DIR}/sphlab)
+    # The pure-Python halves, copied next to the extension at every build.
+    file(GLOB SPHLAB_PY_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/python/sphlab/*.py ${CMAKE_SOURCE_DIR}/python/sphlab/*.pyi
+         ${CMAKE_SOURCE_DIR}/python/sphlab/py.typed)
+    file(GLOB SPHLAB_PLOTS_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/python/sphlab_plots/*.py)
+    set(SPHLAB_PY_COPIES)
+    foreach(f ${SPHLAB_PY_FILES} ${SPHLAB_PLOTS_FILES})
+      file(RELATIVE_PATH rel ${CMAKE_SOURCE_DIR}/python ${f})
+      add_custom_command(OUTPUT ${SPHLAB_PYTHON_BUILD_DIR}/${rel} COMMAND ${CMAKE_COMMAND} -E copy_if_different ${f}
+                         ${SPHLAB_PYTHON_BUILD_DIR}/${rel} DEPENDS ${f})
+      list(APPEND SPHLAB_PY_COPIES ${SPHLAB_PYTHON_BUILD_DIR}/${rel})
+    endforeach()
+    add_custom_target(sphlab_python_files ALL DEPENDS ${SPHLAB_PY_COPIES})
+    add_dependencies(_sphlab sphlab_python_files)
+    install(TARGETS _sphlab LIBRARY DESTINATION ${SPHLAB_PYTHON_INSTALL_DIR}/sphlab)
+    install(FILES ${SPHLAB_PY_FILES} DESTINATION ${SPHLAB_PYTHON_INSTALL_DIR}/sphlab)
+    install(FILES ${SPHLAB_PLOTS_FILES} DESTINATION ${SPHLAB_PYTHON_INSTALL_DIR}/sphlab_plots)
+    message(STATUS "sphlab: Python module on (${Python_EXECUTABLE} ${Python_VERSION}); use it from the build tree "
+                   "with PYTHONPATH=${SPHLAB_PYTHON_BUILD_DIR}")
+  else()
+    message(STATUS "sphlab: Python module OFF: needs Python 3 with its headers and pybind11 "
+                   "(apt install python3-dev pybind11-dev python3-pybind11; scripts/install-deps.sh does it)")
+  endif()
+else()
+  message(STATUS "sphlab: Python module OFF (SPHLAB_PYTHON=OFF)")
+endif()
+install(TARGETS sphlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
 # ---- tests: one executable per tier, CTest labels unit / integration / validation ----
 enable_testing()
 include(GoogleTest)
@@ -91,6 +146,14 @@ if(SPHLAB_TEST_PYTHON)
   add_test(NAME python.plot_paper
            COMMAND ${SPHLAB_TEST_PYTHON} -m unittest discover -s ${CMAKE_SOURCE_DIR}/tests/python -v)
   set_tests_properties(python.plot_paper PROPERTIES LABELS python)
+endif()
+# The Python module's tests (label python_module; pytest, Debian's python3-pytest), and the
+# report in a real browser (headless chromium; skipped with a message where it is absent).
+if(SPHLAB_PYTHON_BUILT)
+  add_test(NAME python.module
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/python/module)
+  set_tests_properties(python.module PROPERTIES LABELS python_module
+                       ENVIRONMENT "PYTHONPATH=${SPHLAB_PYTHON_BUILD_DIR};SPHLAB_EXE=$<TARGET_FILE:sphlab>")
 endif()
 
 # ---- benchmarks ----

@@ -11,6 +11,7 @@
 #include "command_registry.hpp"
 #include "sph/analysis/advice.hpp"
 #include "sph/analysis/prediction.hpp"
+#include "sph/analysis/prediction_check.hpp"
 #include "sph/core/error.hpp"
 #include "sph/particles/couette_lattice.hpp"
 
@@ -22,12 +23,10 @@ struct AdviseArguments {
   std::string measured;
 };
 
-/// The measured curves: --measured FILE, else $SPHLAB_DATA_DIR/measured_mu_ratio.csv, else the
-/// source tree's data/measured_mu_ratio.csv (written by `sphlab paper --fig 5`).
+/// The measured curves: --measured FILE, else the default (prediction_check.hpp).
 std::filesystem::path measured_curves_path(const std::string& given) {
   if (!given.empty()) return given;
-  if (const char* d = std::getenv("SPHLAB_DATA_DIR"); d && *d) return std::filesystem::path(d) / "measured_mu_ratio.csv";
-  return std::filesystem::path(SPHLAB_SOURCE_DIR) / "data" / "measured_mu_ratio.csv";
+  return sph::default_measured_curves_path();
 }
 
 const sphlab_cli::CommandRegistration registration(20, [](CLI::App& app) -> std::function<int()> {
@@ -42,15 +41,9 @@ const sphlab_cli::CommandRegistration registration(20, [](CLI::App& app) -> std:
     const sph::Advice advice = sph::advise(config);
     std::cout << sph::format_advice(advice);
     const auto path = measured_curves_path(args->measured);
-    if (std::filesystem::exists(path)) {
-      std::cout << sph::format_prediction(sph::load_measured_curves(path), config.fluid.stiffness, advice.ratio,
-                                          advice.v_max, advice.shear_rate, config.fluid.viscosity);
-    } else {
-      if (!args->measured.empty())
-        throw sph::InputError(fmt::format("error: --measured {}: no such file", args->measured));
-      std::cout << fmt::format("prediction: no measured curves ({} not found; `sphlab paper --fig 5` writes it)\n",
-                               path.string());
-    }
+    if (!args->measured.empty() && !std::filesystem::exists(path))
+      throw sph::InputError(fmt::format("error: --measured {}: no such file", args->measured));
+    std::cout << sph::prediction_block(config, advice, path);
     return 0;
   };
 });

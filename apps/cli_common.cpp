@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include "sph/analysis/auto_time_step.hpp"
 #include "sph/io/case_loader.hpp"
 
 namespace sphlab_cli {
@@ -10,6 +11,7 @@ sph::CaseConfig load_case(const std::string& file, const std::vector<std::string
   sph::CaseConfig config = file.empty() ? sph::CaseConfig{} : sph::load_case_file(file);
   for (const auto& assignment : overrides) sph::apply_override(config, assignment);
   sph::validate_case(config, file.empty() ? std::string("built-in default case with --set overrides") : file);
+  sph::resolve_auto_time_step(config);
   return config;
 }
 

@@ -18,13 +18,29 @@ struct RunArguments {
 
 void print_summary(const nlohmann::json& s, const std::string& dir) {
   const auto& ev = s["effective_viscosity"];
+  const auto& w = ev["window"];
   std::cout << fmt::format("summary ({}/summary.json):\n", dir);
-  std::cout << fmt::format("  mu/mu0           {:.6g} +- {} over t = {:g} .. {:g} ({}{})\n", ev.value("mean", 0.0),
-                           ev.contains("stderr") && !ev["stderr"].is_null() ? fmt::format("{:.2g}", ev["stderr"].get<double>())
-                                                                            : std::string("n/a"),
-                           ev["window"]["t_begin"].get<double>(), ev["window"]["t_end"].get<double>(),
-                           ev["window"]["method"].get<std::string>(),
-                           ev["window"]["steady"].get<bool>() ? "" : "; NOT steady: " + ev["window"]["reason"].get<std::string>());
+  const bool has_mean = ev.contains("mean") && ev["mean"].is_number();
+  if (!s.value("wall_stress", true)) {
+    std::cout << fmt::format("  mu/mu0           n/a: {}\n", w.value("reason", std::string()));
+  } else if (!has_mean) {
+    std::cout << fmt::format("  mu/mu0           n/a ({}; NOT steady: {})\n", w.value("method", std::string()),
+                             w.value("reason", std::string()));
+  } else {
+    std::cout << fmt::format("  mu/mu0           {:.6g} +- {} over t = {:g} .. {:g} ({}{})\n", ev["mean"].get<double>(),
+                             ev.contains("stderr") && !ev["stderr"].is_null() ? fmt::format("{:.2g}", ev["stderr"].get<double>())
+                                                                              : std::string("n/a"),
+                             w["t_begin"].get<double>(), w["t_end"].get<double>(), w["method"].get<std::string>(),
+                             w["steady"].get<bool>() ? "" : "; NOT steady: " + w["reason"].get<std::string>());
+  }
+  if (s.contains("prediction") && s["prediction"].is_object()) {
+    const auto& p = s["prediction"];
+    const std::string protocol = p["protocol"].is_object() ? p["protocol"]["name"].get<std::string>() : "unknown";
+    std::cout << fmt::format("  prediction       {:.4g} +- {:.2g} ({} protocol): {}\n", p["mu_ratio"].get<double>(),
+                             p["stderr"].get<double>(), protocol,
+                             p.value("comparable", false) ? std::string("comparable with this run")
+                                                          : "NOT comparable: " + p.value("reason", std::string()));
+  }
   auto num = [](const nlohmann::json& j) { return j.is_null() ? std::string("n/a") : fmt::format("{:.5g}", j.get<double>()); };
   std::cout << fmt::format("  dissipation      nominal {} total {} theoretical {}\n", num(s["dissipation"]["nominal"]),
                            num(s["dissipation"]["total"]), num(s["dissipation"]["theoretical"]));

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "sph/analysis/auto_time_step.hpp"
 #include "sph/kernels/kernel.hpp"
 #include "sph/particles/couette_lattice.hpp"
 
@@ -39,6 +40,7 @@ Advice advise(const CaseConfig& c) {
                                   "{:.4g} to keep it under",
                                   a.density_fluctuation, max_density_fluctuation,
                                   a.v_max * a.v_max / max_density_fluctuation));
+  if (const std::string n = auto_time_step_note(c, a.limits); !n.empty()) a.notes.push_back(n);
   for (const auto& l : a.limits) {
     const double excess = a.dt / l.dt_max;
     if (excess > stability_margin)
@@ -70,9 +72,14 @@ std::string format_advice(const Advice& a) {
   s += fmt::format("  Mach number      {:<12.4g} (V_max = {:.4g})\n", a.mach, a.v_max);
   s += fmt::format("  delta ~ Ma^2     {:<12.4g} (eq. 7; keep below {})\n", a.density_fluctuation, max_density_fluctuation);
   s += fmt::format("  Reynolds number  {:<12.4g} (V_max L / nu0)\n", a.reynolds);
-  s += fmt::format("  critical Re      {:<12.4g} (eq. 14 at this Mach number: Ma^2 / 3e-3; the paper's bound "
-                   "0.03/3e-3 = {:g})\n",
-                   a.critical_reynolds, a.critical_reynolds_paper);
+  // Eq. (13)/(14): nu0 gamma_dot / K = Ma^2 / Re, so Re below Ma^2/3e-3 is the Newtonian side.
+  s += fmt::format("  critical Re      {:<12.4g} (eq. 14 at this Mach number: Ma^2 / 3e-3; Re below it is Newtonian, "
+                   "above it elastic; Re = {:.4g} here: {}; the paper's bound 0.03/3e-3 = {:g} for delta = 3%)\n",
+                   a.critical_reynolds, a.reynolds,
+                   a.shear_rate == 0.0                    ? "no shear"
+                   : a.reynolds < a.critical_reynolds ? "Newtonian side"
+                                                          : "elastic side",
+                   a.critical_reynolds_paper);
   for (const auto& l : a.limits)
     s += fmt::format("  dt limit {:<8}{:<12.4g} ({}; dt = {} is {:.3g} of it)\n", l.name, l.dt_max, l.formula, a.dt,
                      a.dt / l.dt_max);

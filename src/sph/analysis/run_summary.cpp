@@ -1,6 +1,8 @@
 #include "sph/analysis/run_summary.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <fmt/format.h>
 
 #include "sph/analysis/advice.hpp"
 #include "sph/analysis/block_average.hpp"
@@ -31,6 +33,15 @@ AveragingWindow averaging_window(const CaseConfig& config, const CsvTable& table
   const std::vector<double> t = table.column("t"), mu = table.column("mu_ratio");
   if (t.empty()) return w;
   // Candidates: the wall at its final velocity and mu defined.
+  // No wall stress at all (no wall moves: a body-force flow): mu/mu0 is undefined, say so.
+  if (std::none_of(mu.begin(), mu.end(), [](double m) { return std::isfinite(m); })) {
+    w.steady = false;
+    w.no_wall_stress = true;
+    w.method = "no wall stress";
+    w.reason = "no wall moves, so there is no wall shear stress and mu/mu0 = tau/(mu0 gamma_dot) is undefined "
+               "(a body-force flow: see wall_fx/wall_fy and the profiles instead)";
+    return w;
+  }
   std::size_t first = 0;
   while (first < t.size() && (t[first] < config.walls.ramp_time || !std::isfinite(mu[first]))) ++first;
   if (config.analysis.average_from >= 0.0) {
@@ -50,6 +61,9 @@ AveragingWindow averaging_window(const CaseConfig& config, const CsvTable& table
       w.first_row = first;
       w.steady = false;
       w.method = "too few samples after the ramp to detect a steady state";
+      w.reason = fmt::format("{} rows with the wall at its final velocity (t >= {:g}) of {} in all; the steady-state "
+                             "test needs at least 8 (run longer or write rows more often: output.every)",
+                             candidate.size(), config.walls.ramp_time, t.size());
     }
   }
   w.rows = t.size() > w.first_row ? t.size() - w.first_row : 0;
@@ -69,13 +83,15 @@ nlohmann::json summarize_timeseries(const CaseConfig& config, const CsvTable& ta
   s["density_fluctuation_estimate"] = a.density_fluctuation;
   s["nominal_viscosity"] = config.fluid.density * config.fluid.viscosity;
   const AveragingWindow w = averaging_window(config, table);
-  nlohmann::json ev = averaged(table, "mu_ratio", w);
-  if (ev.is_null()) ev = nlohmann::json::object();
+  nlohmann::json ev = w.rows > 0 ? averaged(table, "mu_ratio", w) : nlohmann::json(nullptr);
+  if (ev.is_null()) ev = {{"mean", nullptr}, {"stderr", nullptr}};
   ev["window"] = {{"t_begin", w.t_begin}, {"t_end", w.t_end}, {"rows", w.rows}, {"steady", w.steady},
                   {"method", w.method}, {"reason", w.reason}};
   ev["unit"] = "mu/mu0";
   s["effective_viscosity"] = ev;
+  if (!w.steady && w.reason.empty()) ev["window"]["reason"] = w.method;  // every "not steady" says why
   s["steady"] = w.steady;
+  s["wall_stress"] = !w.no_wall_stress;
   const nlohmann::json nominal = averaged(table, "dissipation_nominal", w);
   const nlohmann::json total = averaged(table, "dissipation_total", w);
   const double gamma = a.shear_rate;

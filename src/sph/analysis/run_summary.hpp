@@ -15,6 +15,7 @@ struct AveragingWindow {
   bool steady = false;
   std::string method;
   std::string reason;  ///< why the window is not steady; empty when it is
+  bool no_wall_stress = false;  ///< mu_ratio is undefined on every row (no wall moves)
 };
 
 /// The rows to average over: from analysis.average_from if set, else the steady state

@@ -164,8 +164,17 @@ std::optional<KeyValue> convert(const CaseKey& key, const toml::node& node, std:
 /// Sets one key from a TOML node, or throws naming `source` and `at`.
 void apply_value(CaseConfig& config, const CaseKey& key, const toml::node& node,
                  const std::string& source, const toml::source_position& at) {
+  // time.dt = "auto": chosen from the stability limits once every key is known
+  // (resolve_auto_time_step); a number given later switches it off again.
+  if (key.name == "time.dt") {
+    if (const auto* s = node.as_string(); s && s->get() == "auto") {
+      config.time.dt_auto = true;
+      return;
+    }
+  }
   std::string error;
   const std::optional<KeyValue> value = convert(key, node, error);
+  if (key.name == "time.dt" && value) config.time.dt_auto = false;
   if (!value) fail(source, at, error);
   if (auto problem = check_value(key, *value))
     fail(source, at, fmt::format("'{}' {}", key.name, *problem));

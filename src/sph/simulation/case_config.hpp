@@ -58,6 +58,9 @@ struct WallsConfig {
 
 struct TimeConfig {
   double dt = 0.02;
+  /// time.dt = "auto" in a case file or --set: dt is chosen by resolve_auto_time_step
+  /// (analysis/auto_time_step.hpp) after all overrides; config.toml records the number.
+  bool dt_auto = false;
   double end = 200.0;
   IntegratorType integrator = IntegratorType::euler;
 };

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "sph/analysis/advice.hpp"
+#include "sph/analysis/prediction_check.hpp"
 #include "sph/analysis/run_summary.hpp"
 #include "sph/analysis/series_solution.hpp"
 #include "sph/analysis/velocity_profile.hpp"
@@ -201,6 +202,20 @@ void prepare_directory(const fs::path& dir, const RunOptions& options) {
       fs::remove(dir / stale);
 }
 
+/// summary.json's prediction (prediction_check.hpp) and whether this run can be compared to it.
+void add_prediction_comparison(const CaseConfig& config, nlohmann::json& summary) {
+  nlohmann::json p;
+  try {
+    p = prediction_comparison(config, summary);
+  } catch (const std::exception& e) {  // unreadable curves must not fail a finished run
+    p = nullptr;
+    summary["prediction_error"] = e.what();
+  }
+  summary["prediction"] = p;
+  summary["prediction_comparable"] = p.is_null() ? nlohmann::json(nullptr) : p["comparable"];
+  summary["prediction_comparable_reason"] = p.is_null() ? nlohmann::json("no prediction (no measured curves)") : p["reason"];
+}
+
 }  // namespace
 
 void check_time_step(const CaseConfig& config, bool allow_unstable, double max_initial_acceleration) {
@@ -225,6 +240,7 @@ nlohmann::json run_case(const CaseConfig& config, const RunOptions& options, std
     log << fmt::format("sphlab {} ({}) — plane Couette flow, {} fluid particles, {} threads\n", version_string,
                        git_revision, couette_fluid_count(config), omp_get_max_threads());
     log << format_advice(advice);
+    log << prediction_block(config, advice);  // README: run prints the same header as advise
     log.flush();
   }
   check_time_step(config, options.allow_unstable, 0.0);
@@ -264,20 +280,21 @@ nlohmann::json run_case(const CaseConfig& config, const RunOptions& options, std
   std::int64_t last_good_step = sim.step_index();
   const auto start = std::chrono::steady_clock::now();
 
+  auto take_checkpoint = [&](std::int64_t step) {
+    writer.flush();
+    sim.rebuild_neighbors();  // an interrupted and an uninterrupted run take the same path
+    save_checkpoint(sim, checkpoint);
+    if (earlier_wall) {
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      write_file_atomically(dir / "run_time.json",
+                            nlohmann::json{{"step", step}, {"wall_seconds", *earlier_wall + wall}}.dump() + "\n");
+    }
+  };
   auto write_outputs = [&](std::int64_t step) {
     if (due(step, rows, last)) writer.timeseries_row();
     if (due(step, profiles, last)) writer.profile_rows();
     if (due(step, snapshots, last) || step == 0) writer.snapshot(fmt::format("step_{:09}", step));
-    if (due(step, checkpoints, last) && step != first) {
-      writer.flush();
-      sim.rebuild_neighbors();  // an interrupted and an uninterrupted run take the same path
-      save_checkpoint(sim, checkpoint);
-      if (earlier_wall) {
-        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        write_file_atomically(dir / "run_time.json",
-                              nlohmann::json{{"step", step}, {"wall_seconds", *earlier_wall + wall}}.dump() + "\n");
-      }
-    }
+    if (due(step, checkpoints, last) && step != first) take_checkpoint(step);
     last_good = sim.particles();
     last_good_step = step;
   };
@@ -291,6 +308,13 @@ nlohmann::json run_case(const CaseConfig& config, const RunOptions& options, std
           due(step, checkpoints, last))
         write_outputs(step);
       progress.update(step, sim.time());
+      if (options.after_step && options.after_step(step, sim.time()) && sim.step_index() < last) {
+        progress.finish();
+        if (step != first) take_checkpoint(step);
+        throw RunStopped(fmt::format("stopped at t = {} (step {}); the checkpoint is {}; continue with `sphlab run "
+                                     "--resume {}`",
+                                     sim.time(), step, checkpoint.string(), dir.string()));
+      }
     }
   } catch (const InstabilityError& e) {
     progress.finish();
@@ -325,6 +349,7 @@ nlohmann::json run_case(const CaseConfig& config, const RunOptions& options, std
   summary["stage_seconds"] = stages;
   summary["version"] = fmt::format("{} ({})", version_string, git_revision);
   summary["resumed_from_step"] = resume_time ? nlohmann::json(first) : nlohmann::json(nullptr);
+  add_prediction_comparison(config, summary);
   write_file_atomically(dir / "summary.json", summary.dump(2) + "\n");
 
   if (options.plot) {

@@ -2,10 +2,13 @@
 // Runs one case into a run directory (SPEC 3): config.toml, timeseries.csv, profiles.csv,
 // particles/*.vtu with particles.pvd, checkpoint.bin, summary.json and profiles.png. Every
 // file is complete or absent at any moment; a killed run continues with `resume`.
+#include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <iosfwd>
 #include <nlohmann/json.hpp>
 
+#include "sph/core/error.hpp"
 #include "sph/simulation/case_config.hpp"
 
 namespace sph {
@@ -18,6 +21,15 @@ struct RunOptions {
   bool progress = true;         ///< progress line on stderr
   bool plot = true;             ///< draw profiles.png with python/plot_profiles.py
   bool quiet = false;           ///< no header and summary on the log stream
+  /// Called after every step with the step index and time (the Python module's progress and
+  /// Ctrl-C check). Returning true stops the run cleanly: outputs flushed, a checkpoint taken
+  /// (continue with resume), then RunStopped is thrown.
+  std::function<bool(std::int64_t step, double t)> after_step;
+};
+
+/// Thrown by run_case when options.after_step asked it to stop; the checkpoint is written.
+struct RunStopped : RuntimeError {
+  using RuntimeError::RuntimeError;
 };
 
 /// Runs the case and returns the summary (also written to summary.json). Throws InputError

@@ -6,6 +6,7 @@
 #include <functional>
 #include <set>
 
+#include "sph/analysis/auto_time_step.hpp"
 #include "sph/core/error.hpp"
 #include "sph/io/case_keys.hpp"
 #include "sph/io/case_loader.hpp"
@@ -79,6 +80,7 @@ CaseConfig resolve_case(const StudySpec& spec, const StudyCase& study_case) {
   for (const StudyAssignment& a : spec.set) apply_override(config, a.assignment());
   for (const StudyAssignment& a : study_case.parameters) apply_override(config, a.assignment());
   validate_case(config, fmt::format("{} case {} ({})", spec.source, study_case.index + 1, study_case.directory));
+  resolve_auto_time_step(config);
   return config;
 }
 

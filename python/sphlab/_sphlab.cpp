@@ -1,0 +1,416 @@
+// The C++ half of the Python module `sphlab` (pybind11): the case (CaseConfig with the command
+// line's loader and --set overrides), advise, run_case and the Simulation with zero-copy views.
+// The Python half (python/sphlab/__init__.py) adds Run, study and progress display. The API is
+// the case file's and the command line's, not a second one (docs/python.md).
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <fmt/format.h>
+#include <fstream>
+#include <omp.h>
+#include <sstream>
+
+#include "sph/analysis/advice.hpp"
+#include "sph/analysis/auto_time_step.hpp"
+#include "sph/analysis/prediction.hpp"
+#include "sph/analysis/prediction_check.hpp"
+#include "sph/analysis/series_solution.hpp"
+#include "sph/core/error.hpp"
+#include "sph/core/version.hpp"
+#include "sph/io/atomic_file.hpp"
+#include "sph/io/case_keys.hpp"
+#include "sph/io/case_loader.hpp"
+#include "sph/particles/couette_lattice.hpp"
+#include "sph/simulation/observation.hpp"
+#include "sph/simulation/run_case.hpp"
+#include "sph/simulation/simulation.hpp"
+#include "sph/simulation/state_checkpoint.hpp"
+
+namespace py = pybind11;
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* const default_source = "built-in default case with --set overrides";
+
+std::string version_text() { return fmt::format("{} ({})", sph::version_string, sph::git_revision); }
+
+/// A case: the config plus the name validation messages give it (the file, or the CLI's
+/// phrase for the built-in default), exactly as `sphlab run [FILE] --set ...` would.
+struct Case {
+  sph::CaseConfig config;
+  std::string source = default_source;
+
+  /// The case as a run gets it: cross-key checks (InputError as the CLI words it), then
+  /// time.dt = "auto" resolved.
+  [[nodiscard]] sph::CaseConfig resolved() const {
+    sph::CaseConfig c = config;
+    sph::validate_case(c, source);
+    sph::resolve_auto_time_step(c);
+    return c;
+  }
+};
+
+py::object json_to_python(const nlohmann::json& j) {
+  return py::module_::import("json").attr("loads")(j.dump());
+}
+
+/// A Python value as the TOML text of a --set override.
+std::string toml_text(const py::handle& value) {
+  if (py::isinstance<py::bool_>(value)) return value.cast<bool>() ? "true" : "false";
+  if (py::isinstance<py::int_>(value)) return py::str(value).cast<std::string>();
+  if (py::isinstance<py::float_>(value)) return sph::toml_number_text(value.cast<double>());
+  if (py::isinstance<py::str>(value)) return sph::toml_value_text(sph::KeyValue{value.cast<std::string>()});
+  if (py::isinstance<py::sequence>(value)) {
+    std::string out = "[";
+    for (const auto& item : value.cast<py::sequence>()) out += (out.size() > 1 ? ", " : "") + toml_text(item);
+    return out + "]";
+  }
+  if (py::hasattr(value, "__float__")) return sph::toml_number_text(value.cast<double>());  // numpy scalars
+  throw sph::InputError(fmt::format("error: cannot write a Python {} as a case value",
+                                    py::str(value.get_type().attr("__name__")).cast<std::string>()));
+}
+
+py::object key_value_to_python(const sph::KeyValue& v) {
+  if (const auto* d = std::get_if<double>(&v)) return py::float_(*d);
+  if (const auto* i = std::get_if<std::uint64_t>(&v)) return py::int_(*i);
+  if (const auto* a = std::get_if<std::array<double, 2>>(&v)) return py::make_tuple((*a)[0], (*a)[1]);
+  return py::str(std::get<std::string>(v));
+}
+
+nlohmann::json advice_json(const sph::CaseConfig& c) {
+  const sph::Advice a = sph::advise(c);
+  nlohmann::json j{{"fluid_particles", sph::couette_fluid_count(c)},
+                   {"ratio", a.ratio},
+                   {"shear_rate", a.shear_rate},
+                   {"v_max", a.v_max},
+                   {"mach", a.mach},
+                   {"density_fluctuation", a.density_fluctuation},
+                   {"reynolds", a.reynolds},
+                   {"critical_reynolds", a.critical_reynolds},
+                   {"critical_reynolds_paper", a.critical_reynolds_paper},
+                   {"newtonian_side_of_critical_reynolds", a.shear_rate > 0.0 && a.reynolds < a.critical_reynolds},
+                   {"h", a.h},
+                   {"dt", a.dt},
+                   {"dt_auto", c.time.dt_auto},
+                   {"newtonian", a.newtonian},
+                   {"verdict", a.verdict},
+                   {"notes", a.notes}};
+  nlohmann::json limits = nlohmann::json::array();
+  for (const auto& l : a.limits)
+    limits.push_back({{"name", l.name}, {"dt_max", l.dt_max}, {"formula", l.formula}, {"fraction", a.dt / l.dt_max}});
+  j["limits"] = limits;
+  const fs::path curves = sph::default_measured_curves_path();
+  std::string text = sph::format_advice(a);
+  nlohmann::json prediction = nullptr;
+  if (fs::exists(curves)) {
+    const sph::MeasuredCurves m = sph::load_measured_curves(curves);
+    if (const auto p = sph::predict(m, c.fluid.stiffness, a.ratio)) {
+      prediction = {{"mu_ratio", p->mu_ratio},      {"stderr", p->mu_ratio_stderr}, {"curve_stiffness", p->stiffness_curve},
+                    {"in_range", p->in_range},      {"ratio_min", p->ratio_min},    {"ratio_max", p->ratio_max},
+                    {"excess_nominal", p->excess_nominal}, {"excess_total", p->excess_total}, {"points", p->points},
+                    {"source", m.source},           {"provenance", m.provenance}};
+      const auto protocol = sph::curve_protocol(m);
+      prediction["protocol"] = protocol ? nlohmann::json{{"name", protocol->name},
+                                                         {"ramp_time", protocol->ramp_time},
+                                                         {"t_end", protocol->t_end},
+                                                         {"description", protocol->describe()}}
+                                        : nlohmann::json(nullptr);
+    }
+    const sph::StiffnessWindow w = sph::newtonian_stiffness_window(a.v_max, a.shear_rate, c.fluid.viscosity);
+    j["stiffness_window"] = {{"k_min", w.k_min}, {"k_max", w.k_max}, {"exists", w.exists}};
+  }
+  text += sph::prediction_block(c, a, curves);
+  j["prediction"] = prediction;
+  j["text"] = text;
+  return j;
+}
+
+/// Between steps, with the GIL released: every `period`, take the GIL, let Python run its
+/// signal handlers (Ctrl-C raises KeyboardInterrupt there) and call the progress callback.
+/// Stops (returns true) on a Python exception, which is kept to be raised again.
+class PythonPoll {
+ public:
+  PythonPoll(py::object progress, double period_seconds) : progress_(std::move(progress)), period_(period_seconds) {}
+
+  bool operator()(double t, bool force = false) {
+    const auto now = std::chrono::steady_clock::now();
+    if (!force && std::chrono::duration<double>(now - last_).count() < period_) return false;
+    last_ = now;
+    py::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0) {
+      error_ = std::make_unique<py::error_already_set>();
+      return true;
+    }
+    if (!progress_.is_none()) {
+      try {
+        progress_(t);
+      } catch (py::error_already_set& e) {
+        error_ = std::make_unique<py::error_already_set>(std::move(e));
+        return true;
+      }
+    }
+    return false;
+  }
+  /// Raises the kept exception (GIL held), with `message` added to a KeyboardInterrupt.
+  [[noreturn]] void raise(const std::string& message) {
+    if (error_ && error_->matches(PyExc_KeyboardInterrupt)) {
+      error_.reset();
+      PyErr_SetString(PyExc_KeyboardInterrupt, message.c_str());
+      throw py::error_already_set();
+    }
+    if (error_) {
+      error_->restore();
+      error_.reset();
+      throw py::error_already_set();
+    }
+    throw std::runtime_error(message);
+  }
+  [[nodiscard]] bool failed() const { return error_ != nullptr; }
+
+ private:
+  py::object progress_;
+  double period_;
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+  std::unique_ptr<py::error_already_set> error_;
+};
+
+py::object run_case_py(const Case& c, const std::string& directory, int threads, py::object progress, bool overwrite,
+                       bool resume, bool plot, bool allow_unstable) {
+  sph::CaseConfig config = c.resolved();
+  if (threads > 0) omp_set_num_threads(threads);
+  sph::RunOptions options;
+  options.directory = directory;
+  options.overwrite = overwrite;
+  options.resume = resume;
+  options.plot = plot;
+  options.allow_unstable = allow_unstable;
+  options.progress = false;  // shown by the Python side (tqdm or a line), also in Jupyter
+  options.quiet = true;
+  PythonPoll poll(std::move(progress), 0.2);
+  options.after_step = [&poll](std::int64_t, double t) { return poll(t); };
+  std::ostringstream log;
+  nlohmann::json summary;
+  try {
+    py::gil_scoped_release release;
+    summary = sph::run_case(config, options, log);
+  } catch (const sph::RunStopped& e) {
+    poll.raise(e.what());
+  }
+  poll(config.time.end, true);
+  if (poll.failed()) poll.raise("stopped");
+  return json_to_python(summary);
+}
+
+/// The Simulation and what its views keep alive (the views' base is the Python object).
+struct PySimulation {
+  explicit PySimulation(const sph::CaseConfig& c) : sim(c) {}
+  sph::Simulation sim;
+};
+
+template <class T>
+py::array view(const py::object& owner, const T* data, std::size_t n) {
+  py::array a(py::dtype::of<T>(), {static_cast<py::ssize_t>(n)}, {static_cast<py::ssize_t>(sizeof(T))}, data, owner);
+  a.attr("setflags")(py::arg("write") = false);
+  return a;
+}
+
+void step_py(PySimulation& s, std::int64_t n) {
+  if (n < 0) throw sph::InputError(fmt::format("error: step(n): n must be >= 0, got {}", n));
+  PythonPoll poll(py::none(), 0.1);
+  std::int64_t done = 0;
+  {
+    py::gil_scoped_release release;
+    for (; done < n; ++done) {
+      s.sim.step();
+      if (done + 1 < n && poll(s.sim.time())) {
+        ++done;
+        break;
+      }
+    }
+  }
+  if (poll.failed())
+    poll.raise(fmt::format("stopped between steps at t = {} (step {}, {} of the {} asked)", s.sim.time(),
+                           s.sim.step_index(), done, n));
+}
+
+py::dict observe_py(const PySimulation& s) {
+  const sph::Observation o = sph::observe(s.sim);
+  const sph::CaseConfig& c = s.sim.config();
+  const sph::WallRamp left{c.walls.left_velocity, c.walls.ramp_time}, right{c.walls.right_velocity, c.walls.ramp_time};
+  py::dict d;
+  d["t"] = o.t;
+  d["wall_fx"] = o.wall_force.x;
+  d["wall_fy"] = o.wall_force.y;
+  d["tau"] = o.tau;
+  d["mu_ratio"] = o.mu_ratio ? py::object(py::float_(*o.mu_ratio)) : py::object(py::none());
+  d["kinetic_energy"] = o.kinetic_energy;
+  d["momentum_x"] = o.momentum.x;
+  d["momentum_y"] = o.momentum.y;
+  d["density_deviation"] = o.density_deviation;
+  d["dissipation_nominal"] = o.dissipation_nominal;
+  d["dissipation_total"] = o.dissipation_total;
+  d["dissipation_theoretical"] = o.dissipation_theoretical;
+  d["rightmost_fx"] = o.tracked_boundary_force.x;
+  d["rightmost_fy"] = o.tracked_boundary_force.y;
+  d["rightmost_x"] = o.tracked_x;
+  d["rightmost_vy"] = o.tracked_vy;
+  d["rightmost_v_series"] = sph::couette_series_velocity(std::clamp(o.tracked_x, 0.0, c.domain.width), o.t,
+                                                         c.domain.width, c.fluid.viscosity, left, right);
+  d["left_wall_fx"] = o.left_wall_force.x;
+  d["left_wall_fy"] = o.left_wall_force.y;
+  d["wall_velocity"] =
+      sph::right_wall_drives(c) ? s.sim.right_wall().velocity(o.t) : s.sim.left_wall().velocity(o.t);
+  d["max_speed"] = o.max_speed;
+  return d;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_sphlab, m) {
+  m.doc() = "sphlab's C++ core (use the `sphlab` package, which wraps it)";
+  m.attr("version") = version_text();
+  m.attr("build_executable") = SPHLAB_BUILD_EXE;
+  m.attr("installed_executable") = SPHLAB_INSTALLED_EXE;
+  m.attr("source_dir") = SPHLAB_SOURCE_DIR;
+  m.attr("python_version") = py::make_tuple(PY_MAJOR_VERSION, PY_MINOR_VERSION);
+
+  static py::exception<sph::InputError> input_error(m, "InputError", PyExc_ValueError);
+  static py::exception<sph::InstabilityError> instability_error(m, "InstabilityError", PyExc_RuntimeError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const sph::InputError& e) {
+      PyErr_SetString(input_error.ptr(), e.what());
+    } catch (const sph::InstabilityError& e) {
+      PyErr_SetString(instability_error.ptr(), e.what());
+    }
+  });
+
+  py::class_<Case>(m, "Case", R"doc(A case: every key of a case file (docs/config.md), as `sphlab run` reads it.
+
+Case.default() is the built-in default (the paper's Fig. 3 case), Case.load(path) a case file;
+case.set(key, value) is `--set key=value`; case[key] reads a key; case.to_toml() is the
+resolved config.toml a run writes. Errors raise sphlab.InputError with the command line's
+message (the cross-key checks run when the case is used: run, advise, Simulation, to_toml).)doc")
+      .def_static("default", [] { return Case{}; }, "The built-in default case (the paper's Fig. 3 case).")
+      .def_static(
+          "load", [](const std::string& path) { return Case{sph::load_case_file(path), path}; }, py::arg("path"),
+          "Reads and checks a case file (TOML); raises InputError naming file, line and key.")
+      .def_static(
+          "loads", [](const std::string& text, const std::string& name) { return Case{sph::load_case_string(text, name), name}; },
+          py::arg("text"), py::arg("name") = "<string>", "A case from TOML text.")
+      .def(
+          "set",
+          [](Case& c, const std::string& key, const py::object& value) -> Case& {
+            sph::apply_override(c.config, key + "=" + toml_text(value));
+            return c;
+          },
+          py::arg("key"), py::arg("value"), py::return_value_policy::reference_internal,
+          "Sets one key, as `--set key=value` (same checks and messages); returns the case, so calls chain.")
+      .def(
+          "__getitem__",
+          [](const Case& c, const std::string& key) -> py::object {
+            const sph::CaseKey* k = sph::find_case_key(key);
+            if (k == nullptr) throw py::key_error(fmt::format("unknown key '{}' (docs/config.md lists every key)", key));
+            if (key == "time.dt" && c.config.time.dt_auto) return py::str("auto");
+            return key_value_to_python(k->get(c.config));
+          },
+          py::arg("key"), "The value of a dotted key (\"walls.right_velocity\"); time.dt may be \"auto\".")
+      .def("keys", [](const Case&) { return sph::case_key_names(); }, "Every dotted key, in case-file order.")
+      .def("copy", [](const Case& c) { return c; }, "An independent copy.")
+      .def("validate", [](const Case& c) { (void)c.resolved(); }, "Runs the cross-key checks (raises InputError).")
+      .def(
+          "to_toml", [](const Case& c) { return sph::case_to_toml(c.resolved(), version_text()); },
+          "The fully resolved case as TOML (what config.toml records; time.dt = \"auto\" resolved).")
+      .def_property_readonly("source", [](const Case& c) { return c.source; }, "What error messages call this case.")
+      .def("__repr__", [](const Case& c) {
+        return fmt::format("<sphlab.Case from {}: K = {:g}, V_right = {:g}, dt = {}, t_end = {:g}>", c.source,
+                           c.config.fluid.stiffness, c.config.walls.right_velocity,
+                           c.config.time.dt_auto ? std::string("auto") : fmt::format("{:g}", c.config.time.dt),
+                           c.config.time.end);
+      });
+
+  m.def(
+      "advise", [](const Case& c) { return json_to_python(advice_json(c.resolved())); }, py::arg("case"),
+      "What `sphlab advise` prints, as a dict (text: the printed block).");
+
+  m.def("_run", &run_case_py, py::arg("case"), py::arg("directory"), py::arg("threads"), py::arg("progress"),
+        py::arg("overwrite"), py::arg("resume"), py::arg("plot"), py::arg("allow_unstable"));
+
+  py::class_<PySimulation>(m, "Simulation", R"doc(One Couette simulation in memory, stepped from Python.
+
+Views (x, y, vx, vy, density, pressure, kind, id; positions and velocities as (x, y) pairs)
+are read-only numpy arrays on the particle arrays themselves (no copy). They follow the
+current order: a neighbour rebuild re-sorts the particles in place (fluid first, then
+boundary), so take the views again after step(), and use `id` (the index in the initial
+lattice) to follow a particle. kind: 0 fluid, 1 wall at x = 0, 2 wall at x = L.)doc")
+      .def(py::init([](const Case& c) { return std::make_unique<PySimulation>(c.resolved()); }), py::arg("case"))
+      .def("step", &step_py, py::arg("n") = 1,
+           "Advances n time steps with the GIL released; Ctrl-C stops between steps (KeyboardInterrupt).")
+      .def_property_readonly("t", [](const PySimulation& s) { return s.sim.time(); }, "Simulated time.")
+      .def_property_readonly("step_index", [](const PySimulation& s) { return s.sim.step_index(); })
+      .def_property_readonly("dt", [](const PySimulation& s) { return s.sim.config().time.dt; })
+      .def_property_readonly("n_fluid", [](const PySimulation& s) { return s.sim.particles().n_fluid; })
+      .def("__len__", [](const PySimulation& s) { return s.sim.particles().size(); })
+#define SPHLAB_VIEW(name, member, doc)                                                                        \
+  .def_property_readonly(                                                                                     \
+      name, [](py::object self) {                                                                             \
+        const auto& p = self.cast<PySimulation&>().sim.particles();                                           \
+        return view(self, p.member.data(), p.size());                                                         \
+      },                                                                                                      \
+      doc)
+      SPHLAB_VIEW("x", x, "x positions (read-only view)")
+      SPHLAB_VIEW("y", y, "y positions (read-only view)")
+      SPHLAB_VIEW("vx", vx, "x velocities (read-only view)")
+      SPHLAB_VIEW("vy", vy, "y velocities (read-only view)")
+      SPHLAB_VIEW("density", rho, "density rho (read-only view; boundary particles: see docs/python.md)")
+      SPHLAB_VIEW("pressure", p, "pressure P (read-only view; boundary particles: see docs/python.md)")
+      SPHLAB_VIEW("id", id, "index in the initial lattice, stable under re-sorting (read-only view)")
+#undef SPHLAB_VIEW
+      .def_property_readonly(
+          "kind",
+          [](py::object self) {
+            const auto& p = self.cast<PySimulation&>().sim.particles();
+            return view(self, reinterpret_cast<const std::uint8_t*>(p.kind.data()), p.size());
+          },
+          "0 fluid, 1 wall at x = 0, 2 wall at x = L (uint8, read-only view)")
+      .def_property_readonly(
+          "positions",
+          [](py::object self) { return py::make_tuple(self.attr("x"), self.attr("y")); }, "(x, y) views")
+      .def_property_readonly(
+          "velocities",
+          [](py::object self) { return py::make_tuple(self.attr("vx"), self.attr("vy")); }, "(vx, vy) views")
+      .def("observe", &observe_py, "The current timeseries row (timeseries.csv's columns but profile_error) as a dict.")
+      .def(
+          "checkpoint",
+          [](PySimulation& s, const std::string& path) {
+            s.sim.rebuild_neighbors();  // as run_case: a resumed run takes the path of an uninterrupted one
+            sph::save_checkpoint(s.sim, path);
+            sph::write_file_atomically(path + ".toml", sph::case_to_toml(s.sim.config(), version_text()));
+          },
+          py::arg("path"), "Writes a checkpoint to path and the resolved case to path + '.toml'.")
+      .def_static(
+          "resume",
+          [](const std::string& path, const Case* c) {
+            fs::path checkpoint = path, case_file;
+            if (fs::is_directory(checkpoint)) {
+              case_file = checkpoint / "config.toml";
+              checkpoint /= "checkpoint.bin";
+            } else {
+              case_file = path + ".toml";
+              if (!fs::exists(case_file)) case_file = checkpoint.parent_path() / "config.toml";
+            }
+            const sph::CaseConfig config = c ? c->resolved() : sph::load_case_file(case_file.string());
+            auto s = std::make_unique<PySimulation>(config);
+            sph::load_checkpoint(s->sim, checkpoint);
+            return s;
+          },
+          py::arg("path"), py::arg("case") = nullptr,
+          "A Simulation from a checkpoint (a file written by checkpoint(), or a run directory's checkpoint.bin); "
+          "the case is read beside it unless given.");
+}
