@@ -23,6 +23,23 @@ int main(int argc, char** argv) {
     actions.emplace_back(app.get_subcommands({}).at(before), std::move(action));
   }
 
+  // `sphlab plot` on a build without it, a typo: name the word and list the real subcommands
+  // (CLI11 alone says "A subcommand is required" or "argument was not expected").
+  std::string names;
+  bool known = false;
+  for (const auto& [sub, action] : actions) {
+    names += fmt::format("{}{}", names.empty() ? "" : ", ", sub->get_name());
+    if (argc > 1 && sub->check_name(argv[1])) known = true;
+  }
+  if (argc == 1) {
+    std::cerr << fmt::format("error: a subcommand is required: {} (sphlab --help, sphlab SUBCOMMAND --help)\n", names);
+    return sph::exit_input_error;
+  }
+  if (!known && argv[1][0] != '-') {
+    std::cerr << fmt::format("error: unknown subcommand '{}'; the subcommands are: {} (sphlab --help)\n", argv[1],
+                             names);
+    return sph::exit_input_error;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,7 +1,7 @@
 // sphlab paper [--fig N]... [-j JOBS] [--protocol paper|quick]: the paper's Figures 3-7 and the
 // eq. (14) criterion with one command. Runs the study files the figure needs (reusing finished
 // runs: the studies are resumable), `sphlab order` on the Fig. 4 runs, then
-// python/plot_paper.py, which draws docs/paper/figN.png and writes the tables.
+// the plotting package's paper module (python/sphlab_plots/paper.py), which draws docs/paper/figN.png and writes the tables.
 #include <fmt/format.h>
 #include <sys/wait.h>
 
@@ -92,13 +92,18 @@ int paper(const PaperArguments& a) {
   timing += "}";
   std::string figure_list;
   for (int f : figures) figure_list += fmt::format("{}{}", figure_list.empty() ? "" : ",", f);
+  // The drawing is the plotting package's (python/sphlab_plots/paper.py), as for `sphlab plot`.
+  if (sph::plot_python().empty()) {
+    std::cerr << "error: figures not drawn: " << sph::plot_python_problem() << "\n";
+    return 1;
+  }
   const std::string command =
-      fmt::format("{} {} --runs {} --out {} --protocol {} --fig {} --study-seconds {}", shell_quoted(sph::plot_python()),
-                  shell_quoted(sph::python_script("plot_paper.py").string()), shell_quoted(runs.string()), shell_quoted(out.string()),
-                  a.protocol, figure_list, shell_quoted(timing));
+      fmt::format("PYTHONPATH={} {} -m sphlab_plots.paper --runs {} --out {} --protocol {} --fig {} --study-seconds {}",
+                  shell_quoted(sph::python_package_dir().string()), shell_quoted(sph::plot_python()),
+                  shell_quoted(runs.string()), shell_quoted(out.string()), a.protocol, figure_list, shell_quoted(timing));
   std::cout << command << "\n";
   const int status = run_command(command);
-  if (status != 0) std::cerr << fmt::format("error: plot_paper.py failed with exit status {}\n", status);
+  if (status != 0) std::cerr << fmt::format("error: sphlab_plots.paper failed with exit status {}\n", status);
   return status != 0 ? 1 : failures > 0 ? 1 : 0;
 }
 

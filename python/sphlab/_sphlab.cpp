@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "sph/analysis/advice.hpp"
+#include "sph/analysis/advice_json.hpp"
 #include "sph/analysis/auto_time_step.hpp"
 #include "sph/analysis/prediction.hpp"
 #include "sph/analysis/prediction_check.hpp"
@@ -80,54 +81,6 @@ py::object key_value_to_python(const sph::KeyValue& v) {
   if (const auto* i = std::get_if<std::uint64_t>(&v)) return py::int_(*i);
   if (const auto* a = std::get_if<std::array<double, 2>>(&v)) return py::make_tuple((*a)[0], (*a)[1]);
   return py::str(std::get<std::string>(v));
-}
-
-nlohmann::json advice_json(const sph::CaseConfig& c) {
-  const sph::Advice a = sph::advise(c);
-  nlohmann::json j{{"fluid_particles", sph::couette_fluid_count(c)},
-                   {"ratio", a.ratio},
-                   {"shear_rate", a.shear_rate},
-                   {"v_max", a.v_max},
-                   {"mach", a.mach},
-                   {"density_fluctuation", a.density_fluctuation},
-                   {"reynolds", a.reynolds},
-                   {"critical_reynolds", a.critical_reynolds},
-                   {"critical_reynolds_paper", a.critical_reynolds_paper},
-                   {"newtonian_side_of_critical_reynolds", a.shear_rate > 0.0 && a.reynolds < a.critical_reynolds},
-                   {"h", a.h},
-                   {"dt", a.dt},
-                   {"dt_auto", c.time.dt_auto},
-                   {"newtonian", a.newtonian},
-                   {"verdict", a.verdict},
-                   {"notes", a.notes}};
-  nlohmann::json limits = nlohmann::json::array();
-  for (const auto& l : a.limits)
-    limits.push_back({{"name", l.name}, {"dt_max", l.dt_max}, {"formula", l.formula}, {"fraction", a.dt / l.dt_max}});
-  j["limits"] = limits;
-  const fs::path curves = sph::default_measured_curves_path();
-  std::string text = sph::format_advice(a);
-  nlohmann::json prediction = nullptr;
-  if (fs::exists(curves)) {
-    const sph::MeasuredCurves m = sph::load_measured_curves(curves);
-    if (const auto p = sph::predict(m, c.fluid.stiffness, a.ratio)) {
-      prediction = {{"mu_ratio", p->mu_ratio},      {"stderr", p->mu_ratio_stderr}, {"curve_stiffness", p->stiffness_curve},
-                    {"in_range", p->in_range},      {"ratio_min", p->ratio_min},    {"ratio_max", p->ratio_max},
-                    {"excess_nominal", p->excess_nominal}, {"excess_total", p->excess_total}, {"points", p->points},
-                    {"source", m.source},           {"provenance", m.provenance}};
-      const auto protocol = sph::curve_protocol(m);
-      prediction["protocol"] = protocol ? nlohmann::json{{"name", protocol->name},
-                                                         {"ramp_time", protocol->ramp_time},
-                                                         {"t_end", protocol->t_end},
-                                                         {"description", protocol->describe()}}
-                                        : nlohmann::json(nullptr);
-    }
-    const sph::StiffnessWindow w = sph::newtonian_stiffness_window(a.v_max, a.shear_rate, c.fluid.viscosity);
-    j["stiffness_window"] = {{"k_min", w.k_min}, {"k_max", w.k_max}, {"exists", w.exists}};
-  }
-  text += sph::prediction_block(c, a, curves);
-  j["prediction"] = prediction;
-  j["text"] = text;
-  return j;
 }
 
 /// Between steps, with the GIL released: every `period`, take the GIL, let Python run its
@@ -336,7 +289,7 @@ message (the cross-key checks run when the case is used: run, advise, Simulation
       });
 
   m.def(
-      "advise", [](const Case& c) { return json_to_python(advice_json(c.resolved())); }, py::arg("case"),
+      "advise", [](const Case& c) { return json_to_python(sph::advice_json(c.resolved())); }, py::arg("case"),
       "What `sphlab advise` prints, as a dict (text: the printed block).");
 
   m.def("_run", &run_case_py, py::arg("case"), py::arg("directory"), py::arg("threads"), py::arg("progress"),

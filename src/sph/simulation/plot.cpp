@@ -2,38 +2,88 @@
 
 #include <cstdlib>
 #include <fmt/format.h>
+#include <mutex>
 #include <sys/wait.h>
 
 namespace sph {
 
-std::string plot_python() {
-  if (const char* p = std::getenv("SPHLAB_PYTHON"); p && *p) return p;
-  if (std::filesystem::exists("/usr/bin/python3")) return "/usr/bin/python3";
-  return "python3";
-}
-
-std::filesystem::path python_script(const std::string& name) {
-  if (const char* d = std::getenv("SPHLAB_PYTHON_DIR"); d && *d) return std::filesystem::path(d) / name;
-  return std::filesystem::path(SPHLAB_SOURCE_DIR) / "python" / name;
-}
-
 namespace {
-std::string quoted(const std::string& s) {
+
+struct PythonChoice {
+  std::string python, problem;
+};
+
+bool has_matplotlib(const std::string& python) {
+  const std::string probe = fmt::format("{} -c 'import matplotlib' >/dev/null 2>&1", shell_quoted(python));
+  return run_shell(probe) == 0;
+}
+
+const PythonChoice& choose_python() {
+  static PythonChoice choice;
+  static std::once_flag once;
+  std::call_once(once, [] {
+    if (const char* p = std::getenv("SPHLAB_PYTHON"); p && *p) {
+      choice.python = p;
+      return;
+    }
+    std::string tried;
+    for (const char* candidate : {"python3", "/usr/bin/python3"}) {
+      if (has_matplotlib(candidate)) {
+        choice.python = candidate;
+        return;
+      }
+      tried += fmt::format("{}{}", tried.empty() ? "" : ", ", candidate);
+    }
+    choice.problem = fmt::format(
+        "no Python with matplotlib: tried {} (none can `import matplotlib`); install Debian's python3-matplotlib "
+        "(apt install python3-matplotlib, for /usr/bin/python3) or set SPHLAB_PYTHON to a Python 3 that has matplotlib",
+        tried);
+  });
+  return choice;
+}
+
+}  // namespace
+
+std::string shell_quoted(const std::string& s) {
   std::string out = "'";
   for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return out + "'";
 }
-}  // namespace
+
+int run_shell(const std::string& command) {
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+}
+
+std::string plot_python() { return choose_python().python; }
+
+std::string plot_python_problem() { return choose_python().problem; }
+
+std::filesystem::path python_package_dir() {
+  if (const char* d = std::getenv("SPHLAB_PYTHON_DIR"); d && *d) return d;
+  return std::filesystem::path(SPHLAB_SOURCE_DIR) / "python";
+}
+
+std::filesystem::path python_script(const std::string& name) { return python_package_dir() / name; }
+
+std::string plot_package_command(const std::vector<std::string>& args) {
+  const std::string python = plot_python();
+  if (python.empty()) return "";
+  std::string command = fmt::format("PYTHONPATH={} {} -m sphlab_plots", shell_quoted(python_package_dir().string()),
+                                    shell_quoted(python));
+  for (const auto& a : args) command += " " + shell_quoted(a);
+  return command;
+}
 
 std::string plot_profiles(const std::filesystem::path& run_directory) {
   const auto script = python_script("plot_profiles.py");
   if (!std::filesystem::exists(script)) return fmt::format("profiles.png not drawn: {} not found", script.string());
+  if (plot_python().empty()) return "profiles.png not drawn: " + plot_python_problem();
   const std::string command =
-      fmt::format("{} {} {}", quoted(plot_python()), quoted(script.string()), quoted(run_directory.string()));
-  const int status = std::system(command.c_str());
+      fmt::format("{} {} {}", shell_quoted(plot_python()), shell_quoted(script.string()), shell_quoted(run_directory.string()));
+  const int status = run_shell(command);
   if (status == 0) return "";
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 4)
-    return "profiles.png not drawn: matplotlib is not installed (apt install python3-matplotlib)";
+  if (status == 4) return "profiles.png not drawn: matplotlib is not installed (apt install python3-matplotlib)";
   return fmt::format("profiles.png not drawn: `{}` failed", command);
 }
 

@@ -1,0 +1,54 @@
+"""python3 -m sphlab_plots plot|report DIR [--format png|svg|pdf] [--out PATH] [--advice FILE.json]
+
+What `sphlab plot` and `sphlab report` run (they compute the advice in C++ and pass it as
+--advice). Exit status: 0 done, 2 bad input, 4 matplotlib missing."""
+import argparse
+import json
+import sys
+
+from . import common
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(prog="python3 -m sphlab_plots")
+    p.add_argument("command", choices=["plot", "report"])
+    p.add_argument("directory")
+    p.add_argument("--format", default="png", choices=["png", "svg", "pdf"])
+    p.add_argument("--out", help="plot: output directory (default DIR); report: the HTML file (default DIR/report.html)")
+    p.add_argument("--advice", help="JSON of the advice (sphlab advise) for a run")
+    a = p.parse_args(argv)
+    advice = None
+    if a.advice:
+        with open(a.advice, encoding="utf-8") as handle:
+            advice = json.load(handle)
+    if common.import_pyplot() is None:
+        print(common.no_matplotlib_message(f"sphlab {a.command}"), file=sys.stderr)
+        return common.EXIT_NO_MATPLOTLIB
+    study = common.is_study(a.directory)
+    if not study and not common.is_run(a.directory):
+        print(f"sphlab {a.command}: {a.directory} is neither a run directory (config.toml, timeseries.csv) nor a "
+              "study directory (results.csv)", file=sys.stderr)
+        return common.EXIT_INPUT_ERROR
+    try:
+        if a.command == "plot":
+            if study:
+                from .study_plots import plot_study
+                files = plot_study(a.directory, a.out, a.format)
+            else:
+                from .run_plots import plot_run
+                files = plot_run(a.directory, a.out, a.format, advice)
+        else:
+            import os
+            from . import report
+            out = a.out or os.path.join(a.directory, "report.html")
+            files = [report.study_report(a.directory, out) if study else report.run_report(a.directory, out, advice)]
+    except common.InputError as error:
+        print(f"sphlab {a.command}: {error}", file=sys.stderr)
+        return common.EXIT_INPUT_ERROR
+    for f in files:
+        print(f)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

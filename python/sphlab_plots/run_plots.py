@@ -1,0 +1,148 @@
+"""`sphlab plot RUN_DIR`: one figure of a run (run.png / .svg / .pdf), four panels:
+mu/mu0 against time with the averaging window shaded, the measured mean and the prediction of
+the measured curves (with their protocol) as a band; the binned profiles against the series
+solution; the wall forces; the density deviation. A panel whose columns are absent says so
+(a body-force flow has no mu/mu0; scenes may write other columns)."""
+import os
+
+from . import common
+from .profiles import choose_times
+
+
+def prediction_of(summary, advice=None):
+    """(mu, stderr, label) of the prediction: summary.json's (a run since the prediction check)
+    or the advice's, else None."""
+    p = common.get(summary, "prediction") or common.get(advice or {}, "prediction")
+    if not isinstance(p, dict) or common.number(p.get("mu_ratio")) is None:
+        return None
+    protocol = common.get(p, "protocol", "name") or "unknown"
+    label = f"prediction {p['mu_ratio']:.4g} ± {common.fmt(p.get('stderr'), '.2g')} ({protocol} protocol"
+    if common.number(p.get("curve_stiffness")) is not None:
+        label += f", K = {p['curve_stiffness']:g} curve"
+    label += ")"
+    comparable = p.get("comparable")
+    if comparable is False:
+        label += " — not this run's protocol"
+    return p["mu_ratio"], common.number(p.get("stderr")) or 0.0, label
+
+
+def _empty(ax, text):
+    ax.text(0.5, 0.5, text, ha="center", va="center", transform=ax.transAxes, fontsize=9, wrap=True)
+    ax.set_xticks([])
+    ax.set_yticks([])
+
+
+def draw_mu(ax, ts, summary, advice=None):
+    t, mu = common.finite_pairs(ts.get("t"), ts.get("mu_ratio"))
+    ev = common.get(summary, "effective_viscosity") or {}
+    window = ev.get("window") if isinstance(ev, dict) else None
+    if not t:
+        reason = common.get(window or {}, "reason") or "no mu_ratio column or no value in it"
+        _empty(ax, "μ/μ₀: no wall stress\n" + reason)
+        ax.set_title("effective viscosity")
+        return
+    ax.plot(t, mu, lw=0.8, color="C0", label="μ/μ₀ (wall stress)")
+    if isinstance(window, dict) and (window.get("rows") or 0) > 0:
+        steady = window.get("steady")
+        ax.axvspan(window.get("t_begin", t[0]), window.get("t_end", t[-1]), color="C2" if steady else "C3",
+                   alpha=0.12, label=f"window ({window.get('method', '')}{'' if steady else ', NOT steady'})")
+    mean = common.number(ev.get("mean")) if isinstance(ev, dict) else None
+    if mean is not None:
+        se = common.number(ev.get("stderr"))
+        ax.axhline(mean, color="C0", ls="--", lw=1,
+                   label=f"measured {mean:.4g} ± {common.fmt(se, '.2g')}")
+    p = prediction_of(summary, advice)
+    if p is not None:
+        m, se, label = p
+        ax.axhspan(m - max(se, 1e-12), m + max(se, 1e-12), color="C1", alpha=0.3)
+        ax.axhline(m, color="C1", lw=1, label=label)
+    # The start-up spike (the wall set in motion at once) would flatten the rest: scale to the
+    # later 90 % of the run, the mean and the prediction.
+    late = [m for tt, m in zip(t, mu) if tt >= t[0] + 0.1 * (t[-1] - t[0])] or mu
+    marks = late + [v for v in (mean, p[0] if p else None) if v is not None]
+    lo, hi = min(marks), max(marks)
+    pad = 0.1 * (hi - lo) + 1e-3 * max(abs(hi), 1e-12)
+    ax.set_ylim(lo - pad, hi + pad)
+    ax.set_xlabel("t")
+    ax.set_ylabel("μ/μ₀")
+    ax.set_title("effective viscosity")
+    ax.legend(fontsize=7, loc="best")
+
+
+def draw_profiles(ax, directory, width=None):
+    rows = common.read_rows(os.path.join(directory, "profiles.csv"))
+    by_time = {}
+    for r in rows:
+        t, x = common.number(r.get("t")), common.number(r.get("x"))
+        if t is None or x is None:
+            continue
+        by_time.setdefault(t, []).append((x, common.number(r.get("v_sph")), common.number(r.get("v_series"))))
+    if not by_time:
+        _empty(ax, "no profiles.csv")
+        ax.set_title("velocity profiles")
+        return
+    for k, t in enumerate(choose_times(sorted(by_time))):
+        pts = sorted(by_time[t])
+        colour = f"C{k % 10}"
+        xs, vs = common.finite_pairs([p[0] for p in pts], [p[1] for p in pts])
+        ax.plot(xs, vs, "o", ms=3, color=colour, label=f"t = {t:g}")
+        xs, vs = common.finite_pairs([p[0] for p in pts], [p[2] for p in pts])
+        if xs:
+            ax.plot(xs, vs, "-", lw=0.8, color=colour)
+    ax.set_xlabel("x")
+    ax.set_ylabel("v_y (markers SPH, lines series)")
+    if width:
+        ax.set_xlim(0, width)
+    ax.set_title("velocity profiles")
+    ax.legend(fontsize=7, loc="best")
+
+
+def draw_columns(ax, ts, columns, title, ylabel):
+    t = ts.get("t")
+    drawn = 0
+    for name in columns:
+        xs, ys = common.finite_pairs(t, ts.get(name))
+        if xs:
+            ax.plot(xs, ys, lw=0.8, label=name)
+            drawn += 1
+    if not drawn:
+        _empty(ax, f"no {', '.join(columns)} in timeseries.csv")
+    else:
+        ax.set_xlabel("t")
+        ax.set_ylabel(ylabel)
+        ax.legend(fontsize=7, loc="best")
+    ax.set_title(title)
+
+
+def plot_run(directory, out_dir=None, fmt="png", advice=None, pyplot=None):
+    """Draws DIR/run.<fmt>; returns [path]."""
+    pyplot = pyplot or common.import_pyplot()
+    if pyplot is None:
+        raise RuntimeError(common.no_matplotlib_message("sphlab plot"))
+    ts = common.read_columns(os.path.join(directory, "timeseries.csv"))
+    if not ts:
+        raise common.InputError(f"{directory}: no timeseries.csv (not a run directory?)")
+    summary = common.read_json(os.path.join(directory, "summary.json"))
+    config = common.read_toml(os.path.join(directory, "config.toml"))
+    width = common.number(common.get(config, "domain", "width"))
+    fig, axes = pyplot.subplots(2, 2, figsize=(11, 8))
+    draw_mu(axes[0][0], ts, summary, advice)
+    draw_profiles(axes[0][1], directory, width)
+    draw_columns(axes[1][0], ts, ["wall_fx", "wall_fy", "left_wall_fx", "left_wall_fy"], "wall forces",
+                 "force on the fluid")
+    draw_columns(axes[1][1], ts, ["density_deviation"], "density deviation", "max |ρ − ρ₀| / ρ₀")
+    title = os.path.basename(os.path.normpath(directory))
+    bits = []
+    for key, name in (("ratio", "ν₀γ̇/K"), ("reynolds", "Re"), ("mach", "Ma")):
+        if common.number(summary.get(key)) is not None:
+            bits.append(f"{name} = {summary[key]:.3g}")
+    if summary.get("scene"):
+        bits.insert(0, f"scene {summary['scene'] if isinstance(summary['scene'], str) else summary['scene']}")
+    fig.suptitle(title + ("  (" + ", ".join(bits) + ")" if bits else ""))
+    fig.tight_layout()
+    out_dir = out_dir or directory
+    os.makedirs(out_dir, exist_ok=True)
+    path = os.path.join(out_dir, f"run.{fmt}")
+    fig.savefig(path, dpi=110)
+    pyplot.close(fig)
+    return [path]

@@ -1,0 +1,61 @@
+#include "sph/analysis/advice_json.hpp"
+
+#include <filesystem>
+
+#include "sph/analysis/prediction.hpp"
+#include "sph/analysis/prediction_check.hpp"
+#include "sph/particles/couette_lattice.hpp"
+
+namespace sph {
+
+namespace fs = std::filesystem;
+
+nlohmann::json advice_json(const CaseConfig& c) {
+  const Advice a = advise(c);
+  nlohmann::json j{{"fluid_particles", couette_fluid_count(c)},
+                   {"ratio", a.ratio},
+                   {"shear_rate", a.shear_rate},
+                   {"v_max", a.v_max},
+                   {"mach", a.mach},
+                   {"density_fluctuation", a.density_fluctuation},
+                   {"reynolds", a.reynolds},
+                   {"critical_reynolds", a.critical_reynolds},
+                   {"critical_reynolds_paper", a.critical_reynolds_paper},
+                   {"newtonian_side_of_critical_reynolds", a.shear_rate > 0.0 && a.reynolds < a.critical_reynolds},
+                   {"h", a.h},
+                   {"dt", a.dt},
+                   {"dt_auto", c.time.dt_auto},
+                   {"newtonian", a.newtonian},
+                   {"verdict", a.verdict},
+                   {"notes", a.notes}};
+  nlohmann::json limits = nlohmann::json::array();
+  for (const auto& l : a.limits)
+    limits.push_back({{"name", l.name}, {"dt_max", l.dt_max}, {"formula", l.formula}, {"fraction", a.dt / l.dt_max}});
+  j["limits"] = limits;
+  const fs::path curves = default_measured_curves_path();
+  std::string text = format_advice(a);
+  nlohmann::json prediction = nullptr;
+  if (fs::exists(curves)) {
+    const MeasuredCurves m = load_measured_curves(curves);
+    if (const auto p = predict(m, c.fluid.stiffness, a.ratio)) {
+      prediction = {{"mu_ratio", p->mu_ratio},      {"stderr", p->mu_ratio_stderr}, {"curve_stiffness", p->stiffness_curve},
+                    {"in_range", p->in_range},      {"ratio_min", p->ratio_min},    {"ratio_max", p->ratio_max},
+                    {"excess_nominal", p->excess_nominal}, {"excess_total", p->excess_total}, {"points", p->points},
+                    {"source", m.source},           {"provenance", m.provenance}};
+      const auto protocol = curve_protocol(m);
+      prediction["protocol"] = protocol ? nlohmann::json{{"name", protocol->name},
+                                                         {"ramp_time", protocol->ramp_time},
+                                                         {"t_end", protocol->t_end},
+                                                         {"description", protocol->describe()}}
+                                        : nlohmann::json(nullptr);
+    }
+    const StiffnessWindow w = newtonian_stiffness_window(a.v_max, a.shear_rate, c.fluid.viscosity);
+    j["stiffness_window"] = {{"k_min", w.k_min}, {"k_max", w.k_max}, {"exists", w.exists}};
+  }
+  text += prediction_block(c, a, curves);
+  j["prediction"] = prediction;
+  j["text"] = text;
+  return j;
+}
+
+}  // namespace sph
