@@ -75,8 +75,11 @@ nlohmann::json prediction_comparison(const CaseConfig& config, const nlohmann::j
   const auto differs = [](double run, double curve) { return std::abs(run - curve) > 0.1 * std::abs(curve); };
   std::vector<std::string> why;
   if (differs(config.walls.ramp_time, protocol->ramp_time))
-    why.push_back(fmt::format("this run ramps the wall over t = {:g}, the curves over t = {:g}", config.walls.ramp_time,
-                              protocol->ramp_time));
+    why.push_back(config.walls.ramp_time == 0.0
+                      ? fmt::format("this run sets the wall in motion at once (no ramp), the curves ramp it over t = {:g}",
+                                    protocol->ramp_time)
+                      : fmt::format("this run ramps the wall over t = {:g}, the curves over t = {:g}",
+                                    config.walls.ramp_time, protocol->ramp_time));
   if (!std::isfinite(t_end))
     why.push_back("this run has no averaging window");
   else if (differs(t_end, protocol->t_end))

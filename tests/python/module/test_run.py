@@ -40,7 +40,7 @@ def test_run_reads_back_its_files(shared_run):
 def test_summary_says_the_prediction_is_of_another_protocol(shared_run):
     s = shared_run.summary
     assert s["prediction_comparable"] is False
-    assert "ramps the wall over t = 0" in s["prediction_comparable_reason"]
+    assert "at once (no ramp)" in s["prediction_comparable_reason"]
     assert s["prediction"]["protocol"]["name"] == "paper"
     assert s["prediction"]["mu_ratio"] > 0
 
