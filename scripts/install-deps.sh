@@ -8,6 +8,8 @@ packages=(
   libomp-dev libopenmpi-dev openmpi-bin
   clang libclang-rt-14-dev
   python3 python3-matplotlib
+  python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pandas python3-pytest  # the Python module
+  chromium  # the report's browser test (tests/python/module/test_report_browser.py)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -134,7 +134,7 @@ std::optional<KeyValue> convert(const CaseKey& key, const toml::node& node, std:
   switch (key.type) {
     case KeyType::number:
       if (auto x = as_number(node)) return KeyValue{*x};
-      error = "must be a number";
+      error = key.name == "time.dt" ? "must be a number or \"auto\"" : "must be a number";
       break;
     case KeyType::integer:
       if (const auto* i = node.as_integer()) {
