@@ -140,9 +140,14 @@ class Run:
         return Case.load(str(self.directory / "config.toml"))
 
     def plot(self, out=None, format="png"):
-        """Draws the run's figures (as `sphlab plot DIR`); returns the files written."""
-        import sphlab_plots.run_plots as rp
-        return rp.plot_run(self.directory, out or self.directory, format)
+        """Draws the run's figure (as `sphlab plot DIR`: run.png, or .svg/.pdf); returns the
+        files written. Needs matplotlib."""
+        try:
+            import sphlab_plots.run_plots as rp
+        except ImportError:
+            sys.path.append(os.path.join(_core.source_dir, "python"))
+            import sphlab_plots.run_plots as rp
+        return rp.plot_run(str(self.directory), str(out or self.directory), format)
 
     def __repr__(self):
         return f"<sphlab.Run {self.directory}>"
@@ -190,8 +195,9 @@ def run(case: Case, out=None, threads: int = 1, progress: bool = True, *, overwr
         resume: bool = False, plot: bool = False, allow_unstable: bool = False) -> Run:
     """Runs a case into a run directory, as `sphlab run`, and returns the Run.
 
-    out: the run directory (default runs/couette, as the command line; an existing run there
-    is refused unless overwrite=True). threads: OpenMP threads (the command line's --threads;
+    out: the run directory (default: a new runs/python/<UTC time> so that nothing is
+    overwritten; an existing run in `out` is refused unless overwrite=True, as on the command
+    line). threads: OpenMP threads (the command line's --threads;
     results are bit-identical for any count). progress: tqdm or a progress line on stderr.
     resume: continue the run in `out` from its checkpoint (the case must be the run's, e.g.
     Run.open(out).case.set("time.end", ...)). plot: draw profiles.png. The GIL is released
@@ -199,7 +205,7 @@ def run(case: Case, out=None, threads: int = 1, progress: bool = True, *, overwr
     resume=True or `sphlab run --resume DIR`) and raises KeyboardInterrupt. Raises InputError
     for a refused case and InstabilityError when the run goes unstable.
     """
-    directory = Path(out) if out is not None else Path("runs") / "couette"
+    directory = Path(out) if out is not None else _fresh_directory()
     bar = _Progress(case["time.end"], progress)
     try:
         _core._run(case, str(directory), int(threads), bar if progress else None, overwrite, resume, plot,
@@ -207,6 +213,18 @@ def run(case: Case, out=None, threads: int = 1, progress: bool = True, *, overwr
     finally:
         bar.close()
     return Run(directory)
+
+
+def _fresh_directory() -> Path:
+    """runs/python/YYYYmmdd-HHMMSS (with -2, -3, ... if taken), not yet existing."""
+    import datetime
+    stamp = datetime.datetime.now(datetime.timezone.utc).strftime("%Y%m%d-%H%M%S")
+    base = Path("runs") / "python" / stamp
+    candidate, n = base, 1
+    while candidate.exists():
+        n += 1
+        candidate = base.with_name(f"{stamp}-{n}")
+    return candidate
 
 
 def _sphlab_executable() -> str:
@@ -272,16 +290,32 @@ def study(path_or_dict, jobs: int | None = None, out=None, threads: int = 1, pro
         command += ["-j", str(jobs)]
     if directory is not None:
         command += ["-o", str(directory)]
-    result = subprocess.run(command, stdout=subprocess.PIPE, stderr=None if progress else subprocess.DEVNULL,
-                            text=True)
+    # stderr carries the progress lines (echoed live when progress=True) and any error message.
+    process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    errors = []
+
+    def echo_stderr():
+        for line in process.stderr:
+            errors.append(line)
+            if progress:
+                print(line, end="", file=sys.stderr, flush=True)
+
+    import threading
+    reader = threading.Thread(target=echo_stderr, daemon=True)
+    reader.start()
+    stdout = process.stdout.read()
+    returncode = process.wait()
+    reader.join()
     results = None
-    for line in result.stdout.splitlines():
+    for line in stdout.splitlines():
         if progress:
             print(line)
         if line.startswith("results: "):
             results = line[len("results: "):].rsplit(" (", 1)[0]
-    if result.returncode == 2:
-        raise InputError(f"sphlab study {study_file} refused the study (exit status 2; see above)")
+    message = "".join(errors).strip().splitlines()
+    if returncode == 2:
+        raise InputError(message[-1] if message else f"sphlab study {study_file}: bad input (exit status 2)")
     if results is None:
-        raise RuntimeError(f"sphlab study {study_file} failed (exit status {result.returncode})")
+        raise RuntimeError(f"sphlab study {study_file} failed (exit status {returncode}): "
+                           + (message[-1] if message else ""))
     return _read_table(Path(results))

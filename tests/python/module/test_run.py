@@ -93,3 +93,24 @@ def test_study_from_a_dict(tmp_path):
     assert list(results["walls.right_velocity"]) == [0.1, 0.2]
     assert set(results["status"]) == {"finished"}
     assert (tmp_path / "tiny" / "results.csv").exists()
+
+
+def test_a_bad_study_raises_the_command_lines_message(tmp_path):
+    spec = {"name": "bad", "grid": {"fluid.stiffnes": [1.0]}}
+    with pytest.raises(sphlab.InputError, match="did you mean 'fluid.stiffness'"):
+        sphlab.study(spec, out=tmp_path / "bad", progress=False)
+
+
+def test_run_plot_draws_the_figure(shared_run, tmp_path):
+    pytest.importorskip("matplotlib")
+    files = shared_run.plot(out=tmp_path, format="svg")
+    assert files == [str(tmp_path / "run.svg")]
+
+
+def test_run_without_out_takes_a_fresh_directory(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    a = sphlab.run(sphlab.Case.default().set("time.end", 1.0), progress=False)
+    b = sphlab.run(sphlab.Case.default().set("time.end", 1.0), progress=False)
+    assert a.directory != b.directory
+    assert a.directory.parent == tmp_path / "runs" / "python" or a.directory.parent == __import__("pathlib").Path("runs/python")
+    assert a.summary["effective_viscosity"]["mean"] > 0
