@@ -7,3 +7,7 @@ cd "$(dirname "$0")"
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)"
 ./build/sphlab run -o runs/couette --overwrite
+if [ -d build/python/sphlab ]; then
+  echo
+  echo "Python module: export PYTHONPATH=$PWD/build/python   (docs/python.md)"
+fi
