@@ -150,9 +150,14 @@ endif()
 # The Python module's tests (label python_module; pytest, Debian's python3-pytest), and the
 # report in a real browser (headless chromium; skipped with a message where it is absent).
 if(SPHLAB_PYTHON_BUILT)
+  set(SPHLAB_PYTEST_DIR ${CMAKE_SOURCE_DIR}/tests/python/module)
   add_test(NAME python.module
-           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/python/module)
-  set_tests_properties(python.module PROPERTIES LABELS python_module
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${SPHLAB_PYTEST_DIR}
+                   --ignore=${SPHLAB_PYTEST_DIR}/test_plots.py --ignore=${SPHLAB_PYTEST_DIR}/test_report_browser.py)
+  add_test(NAME python.plots_and_report
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider ${SPHLAB_PYTEST_DIR}/test_plots.py
+                   ${SPHLAB_PYTEST_DIR}/test_report_browser.py)
+  set_tests_properties(python.module python.plots_and_report PROPERTIES LABELS python_module
                        ENVIRONMENT "PYTHONPATH=${SPHLAB_PYTHON_BUILD_DIR};SPHLAB_EXE=$<TARGET_FILE:sphlab>")
 endif()
 

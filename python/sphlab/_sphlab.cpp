@@ -154,8 +154,9 @@ py::object run_case_py(const Case& c, const std::string& directory, int threads,
   } catch (const sph::RunStopped& e) {
     poll.raise(e.what());
   }
-  poll(config.time.end, true);
-  if (poll.failed()) poll.raise("stopped");
+  poll(config.time.end, true);  // the progress at 100 %
+  if (poll.failed())
+    poll.raise(fmt::format("interrupted after the run had finished ({} holds its summary.json)", directory));
   return json_to_python(summary);
 }
 

@@ -226,7 +226,7 @@ TEST(CaseLoader, MalformedTomlNamesLineAndColumn) {
 
 TEST(CaseLoader, WrongTypeNamesWhatWasGiven) {
   EXPECT_EQ(load_error("[time]\ndt = \"0.02\"\n"),
-            "error: x.toml:2:1: 'time.dt' must be a number, got string \"0.02\"");
+            "error: x.toml:2:1: 'time.dt' must be a number or \"auto\", got string \"0.02\"");
   EXPECT_EQ(load_error("initial.seed = 1.5\n"),
             "error: x.toml:1:9: 'initial.seed' must be an integer, got float 1.5");
   EXPECT_EQ(load_error("fluid.body_force = [1]\n"),
@@ -361,7 +361,7 @@ TEST(CaseOverride, ErrorsNameTheOverride) {
             "error: --set fluid.viscosty=2: unknown key 'fluid.viscosty'; did you mean "
             "'fluid.viscosity'?");
   EXPECT_EQ(override_error("time.dt=abc"),
-            "error: --set time.dt=abc: 'time.dt' must be a number, got string \"abc\"");
+            "error: --set time.dt=abc: 'time.dt' must be a number or \"auto\", got string \"abc\"");
   EXPECT_EQ(override_error("time.dt=-1"),
             "error: --set time.dt=-1: 'time.dt' must be > 0, got -1.0");
   EXPECT_NE(override_error("kernel.type=cubic_splne").find("did you mean \"cubic_spline\"?"),
