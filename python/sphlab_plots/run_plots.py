@@ -27,7 +27,9 @@ def prediction_of(summary, advice=None):
 
 
 def _empty(ax, text):
-    ax.text(0.5, 0.5, text, ha="center", va="center", transform=ax.transAxes, fontsize=9, wrap=True)
+    import textwrap
+    lines = [textwrap.fill(part, 48) for part in str(text).split("\n")]
+    ax.text(0.5, 0.5, "\n".join(lines), ha="center", va="center", transform=ax.transAxes, fontsize=9)
     ax.set_xticks([])
     ax.set_yticks([])
 
