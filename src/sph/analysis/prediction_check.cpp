@@ -35,7 +35,12 @@ std::string prediction_block(const CaseConfig& config, const Advice& advice, con
   if (!fs::exists(curves))
     return fmt::format("prediction: no measured curves ({} not found; `sphlab paper --fig 5` writes it)\n",
                        curves.string());
-  const MeasuredCurves c = load_measured_curves(curves);
+  MeasuredCurves c;
+  try {
+    c = load_measured_curves(curves);
+  } catch (const std::exception& e) {  // a damaged curve file must not stop a run
+    return fmt::format("prediction: the measured curves could not be read: {}\n", e.what());
+  }
   std::string out = format_prediction(c, config.fluid.stiffness, advice.ratio, advice.v_max, advice.shear_rate,
                                       config.fluid.viscosity);
   if (const auto p = curve_protocol(c))

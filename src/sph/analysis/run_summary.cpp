@@ -88,8 +88,8 @@ nlohmann::json summarize_timeseries(const CaseConfig& config, const CsvTable& ta
   ev["window"] = {{"t_begin", w.t_begin}, {"t_end", w.t_end}, {"rows", w.rows}, {"steady", w.steady},
                   {"method", w.method}, {"reason", w.reason}};
   ev["unit"] = "mu/mu0";
-  s["effective_viscosity"] = ev;
   if (!w.steady && w.reason.empty()) ev["window"]["reason"] = w.method;  // every "not steady" says why
+  s["effective_viscosity"] = ev;
   s["steady"] = w.steady;
   s["wall_stress"] = !w.no_wall_stress;
   const nlohmann::json nominal = averaged(table, "dissipation_nominal", w);
