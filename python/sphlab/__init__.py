@@ -170,7 +170,7 @@ class _Progress:
             self.bar = None
 
     def __call__(self, t: float):
-        if not self.enabled:
+        if not self.enabled or t == self.last:
             return
         if self.bar is not None:
             self.bar.update(t - self.last)

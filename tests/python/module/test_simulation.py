@@ -100,3 +100,26 @@ def test_resume_a_run_directory(shared_run):
 def test_a_negative_step_count_is_refused(sim):
     with pytest.raises(sphlab.InputError):
         sim.step(-1)
+
+
+def test_the_gil_is_released_while_stepping():
+    """Another Python thread runs while a Simulation steps (the step loop holds no GIL)."""
+    import threading
+    import time
+    s = sphlab.Simulation(sphlab.Case.default())
+    done = threading.Event()
+
+    def work():
+        s.step(3000)
+        done.set()
+
+    worker = threading.Thread(target=work)
+    start = time.perf_counter()
+    worker.start()
+    spins = 0
+    while not done.is_set():
+        spins += 1
+    worker.join()
+    elapsed = time.perf_counter() - start
+    assert s.step_index == 3000
+    assert spins > 1000 * elapsed, (spins, elapsed)  # the main thread kept running Python code
