@@ -71,7 +71,9 @@ std::string toml_text(const py::handle& value) {
     for (const auto& item : value.cast<py::sequence>()) out += (out.size() > 1 ? ", " : "") + toml_text(item);
     return out + "]";
   }
-  if (py::hasattr(value, "__float__")) return sph::toml_number_text(value.cast<double>());  // numpy scalars
+  // numpy scalars: integers (numpy.int64) by __index__, floats by __float__
+  if (py::hasattr(value, "__index__")) return py::str(py::int_(py::reinterpret_borrow<py::object>(value))).cast<std::string>();
+  if (py::hasattr(value, "__float__")) return sph::toml_number_text(py::float_(py::reinterpret_borrow<py::object>(value)).cast<double>());
   throw sph::InputError(fmt::format("error: cannot write a Python {} as a case value",
                                     py::str(value.get_type().attr("__name__")).cast<std::string>()));
 }

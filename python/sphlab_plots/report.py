@@ -97,8 +97,8 @@ def run_warnings(summary):
     if summary.get("wall_stress") is False:
         warnings.append("No wall stress: " + str(window.get("reason", "no wall moves")))
     elif summary and not window.get("steady", summary.get("steady", False)):
-        warnings.append(f"NOT steady ({window.get('method', 'unknown method')}): "
-                        f"{window.get('reason') or 'no reason recorded'}")
+        method = window.get("method") or (ev.get("method") if isinstance(ev, dict) else None) or "unknown method"
+        warnings.append(f"NOT steady ({method}): {window.get('reason') or 'no reason recorded'}")
     if summary.get("prediction_comparable") is False:
         warnings.append("The prediction is of another protocol than this run: "
                         f"{summary.get('prediction_comparable_reason', '')}")

@@ -97,3 +97,10 @@ def test_advise_is_what_the_command_line_prints():
     assert advice["newtonian"] is False
     assert "elastic side" in printed and "Re below it is Newtonian" in printed
     assert advice["fluid_particles"] == 760
+
+
+def test_numpy_scalars_are_accepted():
+    np = pytest.importorskip("numpy")
+    case = sphlab.Case.default().set("initial.seed", np.int64(7)).set("fluid.stiffness", np.float32(6.5))
+    assert case["initial.seed"] == 7
+    assert case["fluid.stiffness"] == 6.5
