@@ -17,10 +17,13 @@ struct RunArguments {
 };
 
 void print_summary(const nlohmann::json& s, const std::string& dir) {
-  const auto& ev = s["effective_viscosity"];
-  const auto& w = ev["window"];
+  // Tolerant of a null or partial effective_viscosity (scenes without a wall stress).
+  const nlohmann::json ev = s.contains("effective_viscosity") && s["effective_viscosity"].is_object()
+                                ? s["effective_viscosity"]
+                                : nlohmann::json::object();
+  const nlohmann::json w = ev.contains("window") && ev["window"].is_object() ? ev["window"] : nlohmann::json::object();
   std::cout << fmt::format("summary ({}/summary.json):\n", dir);
-  const bool has_mean = ev.contains("mean") && ev["mean"].is_number();
+  const bool has_mean = ev.contains("mean") && ev["mean"].is_number() && w.contains("t_begin");
   if (!s.value("wall_stress", true)) {
     std::cout << fmt::format("  mu/mu0           n/a: {}\n", w.value("reason", std::string()));
   } else if (!has_mean) {
