@@ -2,12 +2,15 @@
 
 #include <omp.h>
 
+#include "sph/analysis/auto_time_step.hpp"
 #include "sph/io/case_loader.hpp"
 
 namespace sphlab_cli {
 
 sph::CaseConfig load_case(const std::string& file, const std::vector<std::string>& overrides) {
-  return sph::load_case(file, overrides);
+  sph::CaseConfig config = sph::load_case(file, overrides);
+  sph::resolve_auto_time_step(config);
+  return config;
 }
 
 void set_threads(int threads) {

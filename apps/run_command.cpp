@@ -23,17 +23,36 @@ std::string num(const nlohmann::json& j) {
 
 void print_summary(const nlohmann::json& s, const std::string& dir) {
   std::cout << fmt::format("summary ({}/summary.json):\n", dir);
-  const auto& ev = s["effective_viscosity"];
-  if (ev.is_object() && ev.contains("window")) {
-    const auto& w = ev["window"];
+  // Tolerant of a null or partial effective_viscosity (scenes without one, flows without a
+  // wall stress).
+  const nlohmann::json ev = s.contains("effective_viscosity") && s["effective_viscosity"].is_object()
+                                ? s["effective_viscosity"]
+                                : nlohmann::json::object();
+  const nlohmann::json w = ev.contains("window") && ev["window"].is_object() ? ev["window"] : nlohmann::json::object();
+  const bool has_mean = ev.contains("mean") && ev["mean"].is_number() && w.contains("t_begin");
+  if (!s.contains("effective_viscosity") || s["effective_viscosity"].is_null()) {
+    std::cout << "  mu/mu0           n/a (this scene defines no effective viscosity)\n";
+  } else if (!s.value("wall_stress", true)) {
+    std::cout << fmt::format("  mu/mu0           n/a: {}\n", w.value("reason", std::string()));
+  } else if (!has_mean) {
+    std::cout << fmt::format("  mu/mu0           n/a ({}; NOT steady: {})\n", w.value("method", std::string()),
+                             w.value("reason", std::string()));
+  } else {
     const bool steady = !w.contains("steady") || !w["steady"].is_boolean() || w["steady"].get<bool>();
-    std::cout << fmt::format("  mu/mu0           {} +- {} over t = {:g} .. {:g} ({}{})\n", num(ev.value("mean", nlohmann::json())),
+    std::cout << fmt::format("  mu/mu0           {:.6g} +- {} over t = {:g} .. {:g} ({}{})\n", ev["mean"].get<double>(),
                              ev.contains("stderr") && ev["stderr"].is_number() ? fmt::format("{:.2g}", ev["stderr"].get<double>())
                                                                                 : std::string("n/a"),
-                             w.value("t_begin", 0.0), w.value("t_end", 0.0), ev.value("method", w.value("method", std::string())),
+                             w["t_begin"].get<double>(), w["t_end"].get<double>(),
+                             ev.value("method", w.value("method", std::string())),
                              steady ? "" : "; NOT steady: " + w.value("reason", std::string()));
-  } else {
-    std::cout << "  mu/mu0           n/a (this scene defines no effective viscosity)\n";
+  }
+  if (s.contains("prediction") && s["prediction"].is_object()) {
+    const auto& p = s["prediction"];
+    const std::string protocol = p["protocol"].is_object() ? p["protocol"]["name"].get<std::string>() : "unknown";
+    std::cout << fmt::format("  prediction       {:.4g} +- {:.2g} ({} protocol): {}\n", p["mu_ratio"].get<double>(),
+                             p["stderr"].get<double>(), protocol,
+                             p.value("comparable", false) ? std::string("comparable with this run")
+                                                          : "NOT comparable: " + p.value("reason", std::string()));
   }
   if (s.contains("dissipation"))
     std::cout << fmt::format("  dissipation      nominal {} total {} theoretical {}\n", num(s["dissipation"]["nominal"]),

@@ -8,6 +8,7 @@
 #include <functional>
 #include <set>
 
+#include "sph/analysis/auto_time_step.hpp"
 #include "sph/core/error.hpp"
 #include "sph/io/case_keys.hpp"
 #include "sph/io/case_loader.hpp"
@@ -87,6 +88,7 @@ CaseConfig resolve_case(const StudySpec& spec, const StudyCase& study_case) {
                                 : scene_defaults(scene.value_or(SceneType::couette));
   for (const std::string& a : assignments) apply_override(config, a);
   validate_case(config, fmt::format("{} case {} ({})", spec.source, study_case.index + 1, study_case.directory));
+  resolve_auto_time_step(config);
   return config;
 }
 
