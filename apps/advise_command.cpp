@@ -12,7 +12,9 @@
 #include "sph/analysis/advice.hpp"
 #include "sph/analysis/prediction.hpp"
 #include "sph/core/error.hpp"
+#include "sph/io/run_directory.hpp"
 #include "sph/particles/couette_lattice.hpp"
+#include "sph/simulation/preflight.hpp"
 
 namespace {
 
@@ -38,6 +40,8 @@ const sphlab_cli::CommandRegistration registration(20, [](CLI::App& app) -> std:
   cmd->add_option("--measured", args->measured, "measured curves to predict from (default data/measured_mu_ratio.csv)");
   return [args] {
     const sph::CaseConfig config = sphlab_cli::load_case(args->case_file, args->sets);
+    (void)sph::preflight(config, sphlab_cli::case_source(args->case_file));  // before any lattice loop
+    if (!args->measured.empty()) sph::require_regular_file(args->measured, "measured-curves file (--measured)");
     std::cout << fmt::format("sphlab advise — {} fluid particles\n", sph::couette_fluid_count(config));
     const sph::Advice advice = sph::advise(config);
     std::cout << sph::format_advice(advice);

@@ -12,6 +12,13 @@ namespace sphlab_cli {
 /// --set override in order, then the cross-key checks.
 sph::CaseConfig load_case(const std::string& file, const std::vector<std::string>& overrides);
 
+/// Names the case in messages: the file, or the built-in default.
+std::string case_source(const std::string& file);
+
+/// The allowed range of --threads and -j/--jobs (docs/reliability.md).
+inline constexpr int max_threads = 1024;
+inline constexpr int max_jobs = 1024;
+
 /// Sets the OpenMP thread count when given (0 or absent: OpenMP's default).
 void set_threads(int threads);
 

@@ -9,6 +9,13 @@
 #include "sph/core/error.hpp"
 #include "sph/core/version.hpp"
 
+namespace {
+/// One "error: " in front, whether or not the message brought its own.
+std::string error_line(const std::string& what) {
+  return what.rfind("error: ", 0) == 0 ? what : "error: " + what;
+}
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{"sphlab: traditional SPH laboratory (Zhou, Ge & Li 2013 plane Couette flow)"};
   app.set_version_flag("--version", fmt::format("sphlab {} ({})", sph::version_string, sph::git_revision));
@@ -33,13 +40,16 @@ int main(int argc, char** argv) {
     for (auto& [sub, action] : actions)
       if (*sub) return action();
   } catch (const sph::InputError& e) {
-    std::cerr << e.what() << "\n";
+    std::cerr << error_line(e.what()) << "\n";
     return sph::exit_input_error;
   } catch (const sph::InstabilityError& e) {
-    std::cerr << "error: " << e.what() << "\n";
+    std::cerr << error_line(e.what()) << "\n";
     return sph::exit_instability;
+  } catch (const sph::StopRequested& e) {
+    std::cerr << e.what() << "\n";
+    return 128 + e.signal;
   } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
+    std::cerr << error_line(e.what()) << "\n";
     return 1;
   }
   return 0;

@@ -13,6 +13,7 @@
 #include <set>
 #include <thread>
 
+#include "cli_common.hpp"
 #include "command_registry.hpp"
 #include "sph/core/error.hpp"
 #include "sph/simulation/plot.hpp"
@@ -107,9 +108,11 @@ const sphlab_cli::CommandRegistration registration(40, [](CLI::App& app) -> std:
   auto* cmd = app.add_subcommand(
       "paper", "reproduce the paper's Figs. 3-7 and eq. (14): run the studies in studies/ (finished runs are reused) "
                "and draw docs/paper/figN.png with matplotlib (docs/paper/README.md)");
-  cmd->add_option("--fig", args->figures, "figure 3, 4, 5, 6 or 7 (repeatable; default all)");
-  cmd->add_option("-j,--jobs", args->jobs, "cases at once (default one per core: faster than threads for these small cases)");
-  cmd->add_option("--threads", args->threads, "OpenMP threads per case (default 1)");
+  cmd->add_option("--fig", args->figures, "figure 3, 4, 5, 6 or 7 (repeatable; default all)")->check(CLI::Range(3, 7));
+  cmd->add_option("-j,--jobs", args->jobs, "cases at once (default one per core: faster than threads for these small cases)")
+      ->check(CLI::Range(1, sphlab_cli::max_jobs));
+  cmd->add_option("--threads", args->threads, "OpenMP threads per case (default 1)")
+      ->check(CLI::Range(1, sphlab_cli::max_threads));
   cmd->add_option("--protocol", args->protocol,
                   "paper: ramp over t = 1e4, window 1e4 (studies/*.toml; hours to days here); quick: a short "
                   "protocol for looks (studies/quick/*.toml; not validated against the paper's, see docs/paper/README.md)");

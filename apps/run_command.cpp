@@ -5,7 +5,10 @@
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
+#include "sph/core/error.hpp"
 #include "sph/simulation/run_case.hpp"
+#include "sph/io/run_directory.hpp"
+#include "sph/simulation/stop_signal.hpp"
 
 namespace {
 
@@ -39,14 +42,29 @@ int run(const RunArguments& a) {
   sphlab_cli::set_threads(a.threads);
   sph::RunOptions options;
   sph::CaseConfig config;
+  if (!sph::watch_study_parent()) {
+    std::cerr << "sphlab run: the study that started this run is gone; not starting\n";
+    return 128 + 15;
+  }
   if (!a.resume.empty()) {
     // --resume DIR: the case is the directory's resolved config.toml plus any overrides
     // (time.end to run further; physics keys must not change).
+    if (!a.case_file.empty())
+      throw sph::InputError(fmt::format("error: --resume {} takes its case from {}/config.toml, not from {}; drop {} "
+                                        "(change time.end or output.* with --set)",
+                                        a.resume, a.resume, a.case_file, a.case_file));
+    if (!a.out.empty())
+      throw sph::InputError(fmt::format("error: --resume {} continues the run in {} itself; drop -o {} (to start a new "
+                                        "run elsewhere: `sphlab run {}/config.toml -o {}`)",
+                                        a.resume, a.resume, a.out, a.resume, a.out));
+    sph::check_resumable(a.resume);
     config = sphlab_cli::load_case(a.resume + "/config.toml", a.sets);
+    options.source = a.resume + "/config.toml";
     options.directory = a.resume;
     options.resume = true;
   } else {
     config = sphlab_cli::load_case(a.case_file, a.sets);
+    options.source = sphlab_cli::case_source(a.case_file);
     options.directory = a.out.empty() ? std::string("runs/couette") : a.out;
   }
   options.allow_unstable = a.allow_unstable;
@@ -65,7 +83,8 @@ const sphlab_cli::CommandRegistration registration(10, [](CLI::App& app) -> std:
   cmd->add_option("-o,--output", args->out, "run directory (default runs/couette)");
   cmd->add_option("--resume", args->resume, "continue the run in DIR from its checkpoint (further with --set time.end=...)");
   cmd->add_option("--set", args->sets, "override a case key, key=value (arrays as [a,b]); repeatable");
-  cmd->add_option("--threads", args->threads, "OpenMP threads (default: all cores)");
+  cmd->add_option("--threads", args->threads, "OpenMP threads (default: all cores)")
+      ->check(CLI::Range(1, sphlab_cli::max_threads));
   cmd->add_flag("--allow-unstable", args->allow_unstable, "run even if time.dt exceeds a stability limit by more than 1.5x");
   cmd->add_flag("--overwrite", args->overwrite, "replace a run already in the output directory");
   cmd->add_flag("--no-plot", args->no_plot, "do not draw profiles.png");

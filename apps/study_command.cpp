@@ -14,6 +14,7 @@
 #include <mpi.h>
 #endif
 
+#include "cli_common.hpp"
 #include "command_registry.hpp"
 #include "sph/core/error.hpp"
 #include "sph/io/csv_reader.hpp"
@@ -107,8 +108,11 @@ int run(const StudyArguments& a) {
   } catch (const sph::InputError& e) {
     error = e.what();
     status = sph::exit_input_error;
+  } catch (const sph::StopRequested& e) {
+    error = e.what();
+    status = 128 + e.signal;
   } catch (const std::exception& e) {
-    error = fmt::format("error: {}", e.what());
+    error = std::string(e.what()).rfind("error: ", 0) == 0 ? e.what() : fmt::format("error: {}", e.what());
     status = 1;
   }
   // Every rank takes part in these collectives, whatever happened to it.
@@ -145,8 +149,10 @@ const sphlab_cli::CommandRegistration registration(30, [](CLI::App& app) -> std:
   cmd->add_option("study", args->file, "study file (TOML)")->required();
   cmd->add_option("-j,--jobs", args->jobs,
                   "cases run at once (default: one per core, divided by the MPI ranks on this node and by --threads); "
-                  "for the small cases of the paper one case per core beats threads inside a case");
-  cmd->add_option("--threads", args->threads, "OpenMP threads per case (default 1)");
+                  "for the small cases of the paper one case per core beats threads inside a case")
+      ->check(CLI::Range(1, sphlab_cli::max_jobs));
+  cmd->add_option("--threads", args->threads, "OpenMP threads per case (default 1)")
+      ->check(CLI::Range(1, sphlab_cli::max_threads));
   cmd->add_option("-o,--output", args->out, "study directory (default runs/<study.name>)");
   return [args] { return run(*args); };
 });

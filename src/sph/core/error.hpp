@@ -22,6 +22,14 @@ struct RuntimeError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A run or study stopped on purpose by SIGINT or SIGTERM after writing its checkpoint and
+/// outputs (docs/reliability.md, "Graceful stops"). Exit status 128 + signal: 130, 143.
+struct StopRequested : std::runtime_error {
+  StopRequested(int signal_number, const std::string& message)
+      : std::runtime_error(message), signal(signal_number) {}
+  int signal;
+};
+
 inline constexpr int exit_input_error = 2;
 inline constexpr int exit_instability = 3;
 

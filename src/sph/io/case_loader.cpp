@@ -16,6 +16,7 @@
 #include "sph/core/error.hpp"
 #include "sph/io/case_keys.hpp"
 #include "sph/io/did_you_mean.hpp"
+#include "sph/io/run_directory.hpp"
 
 namespace sph {
 namespace {
@@ -329,6 +330,7 @@ CaseConfig load_case_string(std::string_view toml_text, const std::string& sourc
 }
 
 CaseConfig load_case_file(const std::string& path) {
+  require_regular_file(path, "case file");  // a directory or FIFO is not read as an empty case
   std::ifstream file(path, std::ios::binary);
   if (!file) fail(path, "cannot open the case file");
   std::ostringstream text;

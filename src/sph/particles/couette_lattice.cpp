@@ -1,8 +1,11 @@
 #include "sph/particles/couette_lattice.hpp"
 
 #include <cmath>
+#include <fmt/format.h>
 #include <random>
 #include <vector>
+
+#include "sph/core/error.hpp"
 
 namespace sph {
 
@@ -21,8 +24,33 @@ struct Column {
   ParticleKind kind;
 };
 
+/// Refuses, before any integer conversion or loop, a lattice whose column loop would not end
+/// or whose size would not fit: every quantity is estimated in floating point first.
+void check_lattice_extent(const CaseConfig& config, double max_particles, double limit) {
+  const Resolution res = resolution_of(config);
+  const double L = config.domain.width, dx = res.column_spacing();
+  const double x0 = -config.kernel.cutoff + 0.5 * res.spacing;
+  const double per_column = config.domain.length / config.domain.spacing;
+  // Columns the loop visits (k_min .. k_max of lattice_columns) and the reach of x0.
+  const double columns = (L + 2.0 * res.cutoff) / dx + 4.0;
+  const double reach = (std::abs(x0) + L + res.cutoff) / dx;
+  const double particles = columns * per_column;
+  if (std::isfinite(columns) && std::isfinite(reach) && std::isfinite(particles) && reach < 1e15 &&
+      per_column < 1e15 && particles <= max_particles)
+    return;
+  throw InputError(fmt::format(
+      "error: the lattice would hold about {:.3g} particles ({:.3g} columns of {:.3g}: domain.width = {}, "
+      "domain.length = {}, domain.spacing = {}, wall layers of kernel.cutoff * domain.spacing / "
+      "domain.reference_spacing = {:.4g}); the limit is {:.0f} particles (docs/reliability.md)",
+      particles, columns, per_column, L, config.domain.length, config.domain.spacing, res.cutoff, limit));
+}
+
 /// The x positions of the lattice columns, with the kind of particle each holds.
 std::vector<Column> lattice_columns(const CaseConfig& config) {
+  // Twice the particle limit: the estimate counts a few columns too many; the exact count is
+  // compared with the limit by the preflight (simulation/preflight.hpp).
+  check_lattice_extent(config, 2.0 * static_cast<double>(max_lattice_particles),
+                       static_cast<double>(max_lattice_particles));
   const Resolution res = resolution_of(config);
   const double L = config.domain.width, dx = res.column_spacing();
   // "paper": the lattice starts a/2 inside x = -r_c (r_c of the reference resolution, i.e.
@@ -56,11 +84,14 @@ std::size_t particles_per_column(const CaseConfig& config) {
 
 }  // namespace
 
-std::size_t couette_fluid_count(const CaseConfig& config) {
-  std::size_t n = 0;
+std::size_t couette_fluid_count(const CaseConfig& config) { return couette_lattice_count(config).fluid; }
+
+LatticeCount couette_lattice_count(const CaseConfig& config) {
+  LatticeCount count;
+  const std::size_t per_column = particles_per_column(config);
   for (const Column& c : lattice_columns(config))
-    if (c.kind == ParticleKind::fluid) n += particles_per_column(config);
-  return n;
+    (c.kind == ParticleKind::fluid ? count.fluid : count.boundary) += per_column;
+  return count;
 }
 
 Particles make_couette_lattice(const CaseConfig& config) {
@@ -68,6 +99,9 @@ Particles make_couette_lattice(const CaseConfig& config) {
   const double L = config.domain.width, H = config.domain.length, a = res.spacing;
   const std::vector<Column> columns = lattice_columns(config);
   const std::size_t per_column = particles_per_column(config);
+  if (columns.size() * per_column > max_lattice_particles)  // the hard cap, whoever calls
+    throw InputError(fmt::format("error: the lattice would hold {} particles; the limit is {} (docs/reliability.md)",
+                                 columns.size() * per_column, max_lattice_particles));
 
   Particles particles;
   particles.mass = res.mass;

@@ -25,7 +25,18 @@ Resolution resolution_of(const CaseConfig& config);
 /// the simulation), with the optional seeded random displacement of the fluid particles.
 Particles make_couette_lattice(const CaseConfig& config);
 
+/// The most particles a lattice may hold (docs/reliability.md): make_couette_lattice and the
+/// counts refuse larger ones with sph::InputError before allocating or looping over columns.
+inline constexpr std::size_t max_lattice_particles = 50'000'000;
+
 /// Number of fluid particles the case produces, without building it.
 std::size_t couette_fluid_count(const CaseConfig& config);
+
+struct LatticeCount {
+  std::size_t fluid = 0, boundary = 0;
+};
+/// Fluid and boundary particles of the case's lattice, without building it; throws
+/// sph::InputError (naming the domain keys) for a lattice far over max_lattice_particles.
+LatticeCount couette_lattice_count(const CaseConfig& config);
 
 }  // namespace sph

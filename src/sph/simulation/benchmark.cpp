@@ -1,3 +1,4 @@
+#include "sph/simulation/preflight.hpp"
 #include "sph/simulation/benchmark.hpp"
 
 #include <omp.h>
@@ -98,6 +99,7 @@ BenchmarkResult run_benchmark(const BenchmarkOptions& options) {
   if (options.repeats < 1) throw InputError(fmt::format("error: --repeats {}: must be at least 1", options.repeats));
   if (options.steps < 0) throw InputError(fmt::format("error: --steps {}: must be positive", options.steps));
   const CaseConfig config = benchmark_case(options.particles, options.base);
+  (void)preflight(config, fmt::format("sphlab bench --particles {}", options.particles));
   Simulation sim(config);
   if (options.steady_start) {
     const double v_left = config.walls.left_velocity, v_right = config.walls.right_velocity, L = config.domain.width;

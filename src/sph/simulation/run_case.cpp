@@ -22,11 +22,14 @@
 #include "sph/io/csv_reader.hpp"
 #include "sph/io/csv_writer.hpp"
 #include "sph/io/directory_lock.hpp"
+#include "sph/io/run_directory.hpp"
 #include "sph/io/vtu_writer.hpp"
 #include "sph/simulation/observation.hpp"
 #include "sph/simulation/plot.hpp"
+#include "sph/simulation/preflight.hpp"
 #include "sph/simulation/simulation.hpp"
 #include "sph/simulation/state_checkpoint.hpp"
+#include "sph/simulation/stop_signal.hpp"
 
 namespace sph {
 
@@ -45,10 +48,13 @@ const std::vector<std::string> timeseries_columns{
 const std::vector<std::string> profile_columns{"t", "x", "v_sph", "v_series", "particles"};
 
 /// Steps between two events of a schedule given in time units; 0 = never (but at the end).
-std::int64_t every_steps(double interval, double dt) {
-  if (interval <= 0.0) return 0;
-  return std::max<std::int64_t>(1, std::llround(interval / dt));
-}
+std::int64_t every_steps(double interval, double dt) { return output_interval_steps(interval, dt); }
+
+/// The neighbour lists are also rebuilt every this many time units, whatever the outputs: the
+/// interval at which checkpoints used to force a rebuild by default, so that runs with the
+/// default outputs keep their numbers; checkpoints themselves no longer change the path
+/// (state_checkpoint.hpp).
+constexpr double list_rebuild_interval = 100.0;
 
 bool due(std::int64_t step, std::int64_t every, std::int64_t last_step) {
   return step == last_step || (every > 0 && step % every == 0);
@@ -195,10 +201,9 @@ void prepare_directory(const fs::path& dir, const RunOptions& options) {
     throw InputError(fmt::format("error: run directory {} already holds a run; use `sphlab run --resume {}` to continue "
                                  "it or --overwrite to replace it",
                                  dir.string(), dir.string()));
-  if (options.overwrite && !options.resume)
-    for (const char* stale :
-         {"summary.json", "checkpoint.bin", "run_time.json", "profiles.png", "particles.pvd", "failed_state.bin"})
-      fs::remove(dir / stale);
+  check_output_directory(dir, options.resume);  // again, now that the directory is locked
+  remove_stale_temporaries(dir);                // of a killed run: no writer is alive now
+  if (options.overwrite && !options.resume) remove_previous_run(dir);
 }
 
 }  // namespace
@@ -220,6 +225,8 @@ void check_time_step(const CaseConfig& config, bool allow_unstable, double max_i
 
 nlohmann::json run_case(const CaseConfig& config, const RunOptions& options, std::ostream& log) {
   const fs::path dir = options.directory;
+  const ProblemSize size = preflight(config, options.source);  // before anything is allocated
+  (void)size;
   const Advice advice = advise(config);
   if (!options.quiet) {
     log << fmt::format("sphlab {} ({}) — plane Couette flow, {} fluid particles, {} threads\n", version_string,
@@ -228,6 +235,8 @@ nlohmann::json run_case(const CaseConfig& config, const RunOptions& options, std
     log.flush();
   }
   check_time_step(config, options.allow_unstable, 0.0);
+  if (options.resume) check_resumable(dir);
+  else check_output_directory(dir, false);
   fs::create_directories(dir);
   const DirectoryLock lock(dir);  // until the run's last file is written: one writer per directory
   prepare_directory(dir, options);
@@ -238,8 +247,16 @@ nlohmann::json run_case(const CaseConfig& config, const RunOptions& options, std
   // (run_time.json, written with every checkpoint); unknown if that record is missing.
   std::optional<double> earlier_wall = 0.0;
   const fs::path checkpoint = dir / "checkpoint.bin";
-  if (options.resume && fs::exists(checkpoint)) {
-    load_checkpoint(sim, checkpoint);
+  const bool exact_replay = config.time.integrator != IntegratorType::velocity_verlet;
+  ListBuildState built{sim.particles(), 0};  // the state right after the last list build
+  const std::int64_t end_step = std::llround(config.time.end / config.time.dt);
+  if (options.resume) {
+    const std::string note = load_checkpoint(sim, checkpoint, exact_replay ? &built : nullptr);
+    if (!note.empty() && !options.quiet) log << note << "\n";
+    if (end_step < sim.step_index() || (end_step == sim.step_index() && fs::exists(dir / "summary.json")))
+      throw InputError(fmt::format("error: --resume {}: time.end = {} is not after the checkpoint's t = {} (step {}): "
+                                   "the run is there already; to run it further pass --set time.end=T with T > {}",
+                                   dir.string(), config.time.end, sim.time(), sim.step_index(), sim.time()));
     resume_time = sim.time();
     earlier_wall = wall_time_at(dir / "run_time.json", sim.step_index());
     if (!options.quiet) log << fmt::format("resuming from {} at t = {} (step {})\n", checkpoint.string(), sim.time(),
@@ -257,30 +274,50 @@ nlohmann::json run_case(const CaseConfig& config, const RunOptions& options, std
   const std::int64_t first = sim.step_index();
   const std::int64_t rows = every_steps(config.output.every, dt), profiles = every_steps(config.output.profiles_every, dt),
                      snapshots = every_steps(config.output.snapshots_every, dt),
-                     checkpoints = every_steps(config.output.checkpoint_every, dt);
+                     checkpoints = every_steps(config.output.checkpoint_every, dt),
+                     rebuilds = every_steps(list_rebuild_interval, dt);
   RunWriter writer(sim, dir, resume_time);
   Progress progress(options.progress, first, last, sim.particles().n_fluid);
   Particles last_good = sim.particles();
   std::int64_t last_good_step = sim.step_index();
   const auto start = std::chrono::steady_clock::now();
+  long builds_seen = sim.neighbors().builds();
+  std::int64_t last_saved = -1;
 
+  auto save = [&](std::int64_t step) {
+    writer.flush();
+    save_checkpoint(sim, checkpoint, exact_replay ? &built : nullptr);
+    last_saved = step;
+    if (earlier_wall) {
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      write_file_atomically(dir / "run_time.json",
+                            nlohmann::json{{"step", step}, {"wall_seconds", *earlier_wall + wall}}.dump() + "\n");
+    }
+  };
+  // After a step's outputs: the rebuild on a schedule independent of the outputs, and the
+  // state of the last list build kept for the next checkpoint.
+  auto upkeep = [&](std::int64_t step) {
+    if (step != first && step % rebuilds == 0) sim.rebuild_neighbors();
+    if (sim.neighbors().builds() != builds_seen) {
+      builds_seen = sim.neighbors().builds();
+      built = {sim.particles(), step};
+    }
+  };
   auto write_outputs = [&](std::int64_t step) {
     if (due(step, rows, last)) writer.timeseries_row();
     if (due(step, profiles, last)) writer.profile_rows();
     if (due(step, snapshots, last) || step == 0) writer.snapshot(fmt::format("step_{:09}", step));
+    upkeep(step);
     if (due(step, checkpoints, last) && step != first) {
-      writer.flush();
-      sim.rebuild_neighbors();  // an interrupted and an uninterrupted run take the same path
-      save_checkpoint(sim, checkpoint);
-      if (earlier_wall) {
-        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        write_file_atomically(dir / "run_time.json",
-                              nlohmann::json{{"step", step}, {"wall_seconds", *earlier_wall + wall}}.dump() + "\n");
-      }
+      // Velocity Verlet evaluates its forces with a predicted velocity, which a restore cannot
+      // repeat: it keeps the rebuild at each checkpoint (docs/reliability.md).
+      if (!exact_replay) sim.rebuild_neighbors();
+      save(step);
     }
     last_good = sim.particles();
     last_good_step = step;
   };
+  const StopSignals stop_signals;  // SIGINT/SIGTERM: finish the step, checkpoint, leave
 
   try {
     if (!resume_time) write_outputs(0);
@@ -290,7 +327,16 @@ nlohmann::json run_case(const CaseConfig& config, const RunOptions& options, std
       if (due(step, rows, last) || due(step, profiles, last) || due(step, snapshots, last) ||
           due(step, checkpoints, last))
         write_outputs(step);
+      else
+        upkeep(step);
       progress.update(step, sim.time());
+      if (const int signal = stop_signal(); signal != 0 && step < last) {
+        if (last_saved != step) save(step);
+        progress.finish();
+        throw StopRequested(signal, fmt::format("stopped by {} at t = {} (step {}); the checkpoint and the outputs up "
+                                                "to then are written; continue with `sphlab run --resume {}`",
+                                                signal_name(signal), sim.time(), step, dir.string()));
+      }
     }
   } catch (const InstabilityError& e) {
     progress.finish();

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iosfwd>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "sph/simulation/case_config.hpp"
 
@@ -18,11 +19,14 @@ struct RunOptions {
   bool progress = true;         ///< progress line on stderr
   bool plot = true;             ///< draw profiles.png with python/plot_profiles.py
   bool quiet = false;           ///< no header and summary on the log stream
+  std::string source = "the case";  ///< names the case in preflight messages (its file)
 };
 
 /// Runs the case and returns the summary (also written to summary.json). Throws InputError
-/// for a refused case (stability preflight, occupied directory), InstabilityError when the
-/// run goes unstable (the last good state is written first), RuntimeError for I/O failures.
+/// for a refused case (size and stability preflights, occupied or foreign directory, a resume
+/// without checkpoint or to an earlier end), InstabilityError when the run goes unstable (the
+/// last good state is written first), RuntimeError for I/O failures, StopRequested after a
+/// SIGINT/SIGTERM (checkpoint and outputs written first; no summary).
 nlohmann::json run_case(const CaseConfig& config, const RunOptions& options, std::ostream& log);
 
 /// Checks the stability preflight (docs/reliability.md); throws InputError when dt exceeds a

@@ -1,7 +1,10 @@
 #pragma once
 // Saving and restoring a Simulation's state through the checkpoint container
-// (io/checkpoint_file.hpp). A checkpoint is taken right after a neighbour rebuild, so a
-// restored run rebuilds the same lists and continues bit-for-bit like an uninterrupted one.
+// (io/checkpoint_file.hpp). Besides the state at its step N, a checkpoint holds the state right
+// after the last neighbour-list build (step M <= N): a resumed run restores that state, which
+// rebuilds exactly the lists the original run had, and replays the N - M steps to N, so it
+// continues bit-for-bit like an uninterrupted run whatever the checkpoint steps (the
+// replayed state is compared with the saved one; a mismatch falls back to restoring N).
 #include <filesystem>
 #include <string>
 
@@ -13,10 +16,20 @@ namespace sph {
 /// time.end and the output intervals, as canonical TOML text.
 std::string physics_fingerprint(const CaseConfig& config);
 
-void save_checkpoint(const Simulation& sim, const std::filesystem::path& path);
+/// The state right after a neighbour-list build, at `step`.
+struct ListBuildState {
+  Particles particles;
+  std::int64_t step = 0;
+};
+
+/// Saves the state; with `built`, also the state of the last list build (see above).
+void save_checkpoint(const Simulation& sim, const std::filesystem::path& path, const ListBuildState* built = nullptr);
 
 /// Restores `sim` (built from the same case) from the checkpoint. Throws sph::RuntimeError if
-/// the file is not a checkpoint, is corrupt, or belongs to another case.
-void load_checkpoint(Simulation& sim, const std::filesystem::path& path);
+/// the file is not a checkpoint, is corrupt, or belongs to another case. With `built`, and a
+/// checkpoint that holds a build state, restores that state and replays to the checkpoint's
+/// step; `built` then receives the build state (else the restored state itself). Returns a
+/// note for the log when the replay did not reproduce the saved state (empty otherwise).
+std::string load_checkpoint(Simulation& sim, const std::filesystem::path& path, ListBuildState* built = nullptr);
 
 }  // namespace sph

@@ -135,7 +135,9 @@ StudySpec load_study_string(std::string_view text, const std::string& source, co
     try {
       (void)load_case_file(spec.base->string());
     } catch (const InputError& e) {
-      fail(source, base->source().begin, fmt::format("'study.base' = \"{}\": {}", path->get(), e.what()));
+      std::string what = e.what();
+      if (what.rfind("error: ", 0) == 0) what.erase(0, 7);  // one "error: " in the message
+      fail(source, base->source().begin, fmt::format("'study.base' = \"{}\": {}", path->get(), what));
     }
   }
 

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <spawn.h>
 #include <sys/wait.h>
+#include <csignal>
 #include <unistd.h>
 
 #include <chrono>
@@ -23,6 +24,8 @@
 #include "sph/io/case_loader.hpp"
 #include "sph/io/directory_lock.hpp"
 #include "sph/particles/couette_lattice.hpp"
+#include "sph/simulation/preflight.hpp"
+#include "sph/simulation/stop_signal.hpp"
 #include "sph/study/case_status.hpp"
 #include "sph/study/study_results.hpp"
 
@@ -106,8 +109,17 @@ pid_t spawn(const fs::path& exe, const std::vector<std::string>& args, const fs:
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_s.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   posix_spawn_file_actions_addclose(&actions, STDIN_FILENO);
+  // The child stops itself (SIGTERM, a graceful stop) when this process dies: it reads our pid
+  // from the environment (stop_signal.hpp, watch_study_parent).
+  std::vector<std::string> env_strings;
+  for (char** e = environ; *e != nullptr; ++e)
+    if (std::string_view(*e).rfind(std::string(study_parent_variable) + "=", 0) != 0) env_strings.emplace_back(*e);
+  env_strings.push_back(fmt::format("{}={}", study_parent_variable, static_cast<long>(getpid())));
+  std::vector<char*> envp;
+  for (auto& e : env_strings) envp.push_back(e.data());
+  envp.push_back(nullptr);
   pid_t pid = 0;
-  const int error = posix_spawn(&pid, exe_s.c_str(), &actions, nullptr, argv.data(), environ);
+  const int error = posix_spawn(&pid, exe_s.c_str(), &actions, nullptr, argv.data(), envp.data());
   posix_spawn_file_actions_destroy(&actions);
   if (error != 0) throw_io_error("start", exe, error);
   return pid;
@@ -155,6 +167,16 @@ StudyRunReport run_study_cases(const StudySpec& spec, const std::vector<StudyCas
   std::deque<Pending> pending;
   double measured_ns_sum = 0.0;
   int measured_n = 0;
+  {
+    // The size preflight of every case and of the study as a whole, before anything starts.
+    std::vector<CaseConfig> configs;
+    std::vector<std::string> names;
+    for (std::size_t i : share) {
+      configs.push_back(resolve_case(spec, cases.at(i)));
+      names.push_back(cases.at(i).directory);
+    }
+    preflight_study(configs, names, jobs, spec.source);
+  }
   for (std::size_t i : share) {
     const StudyCase& c = cases.at(i);
     const fs::path dir = options.directory / c.directory;
@@ -241,8 +263,21 @@ StudyRunReport run_study_cases(const StudySpec& spec, const std::vector<StudyCas
   };
 
   show(true);
+  // SIGINT/SIGTERM: start nothing more, forward the signal to the running cases (each stops
+  // at its next step with a checkpoint) and wait for them; the next study resumes them.
+  const StopSignals stop_signals;
+  int forwarded = 0;
+  std::size_t stopped = 0;
   while (!pending.empty() || !running.empty()) {
-    while (static_cast<int>(running.size()) < jobs && !pending.empty()) {
+    if (const int signal = stop_signal(); signal != 0 && forwarded == 0) {
+      forwarded = signal;
+      for (const Running& r : running) ::kill(r.pid, signal);
+      for (const Pending& p : pending) remaining_cost -= p.cost;
+      pending.clear();
+      say(fmt::format("{}: stopping {} running case(s) at their next step ({}); run the study again to continue",
+                      prefix, running.size(), signal_name(signal)));
+    }
+    while (static_cast<int>(running.size()) < jobs && !pending.empty() && stop_signal() == 0) {
       Pending job = std::move(pending.front());
       pending.pop_front();
       const fs::path dir = options.directory / job.study_case->directory;
@@ -283,7 +318,14 @@ StudyRunReport run_study_cases(const StudySpec& spec, const std::vector<StudyCas
       remaining_cost -= done.job.cost;
       const fs::path dir = options.directory / done.job.study_case->directory;
       const bool ok = r > 0 && WIFEXITED(status) && WEXITSTATUS(status) == 0 && fs::exists(dir / "summary.json");
-      if (ok) {
+      const bool stopped_on_request =
+          forwarded != 0 && r > 0 &&
+          ((WIFEXITED(status) && WEXITSTATUS(status) > 128) || WIFSIGNALED(status));
+      if (stopped_on_request) {
+        ++stopped;
+        say(fmt::format("case {} ({}) stopped ({}); it resumes on the next study", done.job.study_case->index + 1,
+                        done.job.study_case->directory, exit_text(status)));
+      } else if (ok) {
         ++report.ran;
         done_cost += done.job.cost;
       } else {
@@ -307,6 +349,10 @@ StudyRunReport run_study_cases(const StudySpec& spec, const std::vector<StudyCas
   }
   if (tty && options.progress) fmt::print(stderr, "\n");
   report.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  if (forwarded != 0)
+    throw StopRequested(forwarded, fmt::format("study {} stopped by {}: {} case(s) stopped at a checkpoint, {} finished "
+                                               "before; run the same command again to continue",
+                                               spec.name, signal_name(forwarded), stopped, report.ran + report.skipped));
   return report;
 }
 

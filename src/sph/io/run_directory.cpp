@@ -1,0 +1,132 @@
+#include "sph/io/run_directory.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <string_view>
+#include <system_error>
+
+#include "sph/core/error.hpp"
+
+namespace sph {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr std::array<std::string_view, 16> run_files{
+    "config.toml",     "timeseries.csv", "profiles.csv", "particles.pvd", "particles", "checkpoint.bin",
+    "summary.json",    "run_time.json",  "profiles.png", "failed_state.bin", ".sphlab.lock",
+    "case.toml",       "run.log",        "study_failure.txt", "order.csv", "layers.csv"};
+
+/// ".NAME.tmp.PID.N", the temporary of io/atomic_file.cpp.
+bool is_temporary(std::string_view name) {
+  return name.size() > 1 && name.front() == '.' && name.find(".tmp.") != std::string_view::npos;
+}
+
+/// "step_000001000.vtu", a snapshot of run_case.
+bool is_snapshot(std::string_view name) {
+  return name.starts_with("step_") && name.ends_with(".vtu");
+}
+
+std::string file_kind(const fs::file_status& status) {
+  switch (status.type()) {
+    case fs::file_type::directory: return "a directory";
+    case fs::file_type::fifo: return "a FIFO";
+    case fs::file_type::socket: return "a socket";
+    case fs::file_type::block:
+    case fs::file_type::character: return "a device";
+    case fs::file_type::not_found: return "missing";
+    default: return "not a regular file";
+  }
+}
+
+}  // namespace
+
+bool is_sphlab_run_file(const std::string& name) {
+  return is_temporary(name) || std::find(run_files.begin(), run_files.end(), name) != run_files.end();
+}
+
+void require_regular_file(const fs::path& path, const std::string& what) {
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (status.type() == fs::file_type::regular) {
+    if (::access(path.c_str(), R_OK) != 0)
+      throw InputError(fmt::format("error: {}: the {} is not readable", path.string(), what));
+    return;
+  }
+  if (status.type() == fs::file_type::not_found)
+    throw InputError(fmt::format("error: {}: no such {}", path.string(), what));
+  throw InputError(fmt::format("error: {}: the {} is {}, not a regular file", path.string(), what, file_kind(status)));
+}
+
+void check_output_directory(const fs::path& dir, bool resume) {
+  std::error_code ec;
+  const fs::file_status status = fs::status(dir, ec);
+  if (status.type() == fs::file_type::not_found) {
+    if (resume)
+      throw InputError(fmt::format("error: --resume {}: no such directory; start a run there with `sphlab run CASE -o {}`",
+                                   dir.string(), dir.string()));
+    return;
+  }
+  if (status.type() != fs::file_type::directory)
+    throw InputError(fmt::format("error: run directory {} is {}, not a directory; choose another with -o", dir.string(),
+                                 file_kind(status)));
+  if (resume || fs::exists(dir / "config.toml")) return;
+  for (const fs::directory_entry& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (!is_sphlab_run_file(name))
+      throw InputError(fmt::format("error: run directory {} is not empty and is not a sphlab run (it holds {}); sphlab "
+                                   "will not write over files it did not write: choose a new or empty directory with -o",
+                                   dir.string(), name));
+  }
+}
+
+void check_resumable(const fs::path& dir) {
+  check_output_directory(dir, true);
+  std::error_code ec;
+  if (!fs::exists(dir / "config.toml", ec))
+    throw InputError(fmt::format("error: --resume {}: not a sphlab run directory (no config.toml); start a run with "
+                                 "`sphlab run CASE -o {}`",
+                                 dir.string(), dir.string()));
+  require_regular_file(dir / "config.toml", "resolved case of the run");
+  const fs::path checkpoint = dir / "checkpoint.bin";
+  const fs::file_status status = fs::status(checkpoint, ec);
+  if (status.type() == fs::file_type::not_found)
+    throw InputError(fmt::format("error: --resume {}: the run has no checkpoint.bin (it stopped before its first "
+                                 "checkpoint): nothing to resume; start it again with `sphlab run {}/config.toml -o {} "
+                                 "--overwrite`",
+                                 dir.string(), dir.string(), dir.string()));
+  if (status.type() != fs::file_type::regular)
+    throw InputError(fmt::format("error: {}: the checkpoint is {}, not a regular file; remove it and start the run "
+                                 "again with --overwrite",
+                                 checkpoint.string(), file_kind(status)));
+}
+
+int remove_stale_temporaries(const fs::path& dir) {
+  int removed = 0;
+  for (const fs::path& d : {dir, dir / "particles"}) {
+    std::error_code ec;
+    if (!fs::is_directory(d, ec)) continue;
+    for (const fs::directory_entry& entry : fs::directory_iterator(d, ec)) {
+      if (!is_temporary(entry.path().filename().string()) || !entry.is_regular_file(ec)) continue;
+      if (fs::remove(entry.path(), ec)) ++removed;
+    }
+  }
+  return removed;
+}
+
+void remove_previous_run(const fs::path& dir) {
+  for (const char* stale :
+       {"summary.json", "checkpoint.bin", "run_time.json", "profiles.png", "particles.pvd", "failed_state.bin"})
+    fs::remove(dir / stale);
+  std::error_code ec;
+  const fs::path particles = dir / "particles";
+  if (!fs::is_directory(particles, ec)) return;
+  for (const fs::directory_entry& entry : fs::directory_iterator(particles, ec))
+    if (is_snapshot(entry.path().filename().string()) && entry.is_regular_file(ec)) fs::remove(entry.path(), ec);
+  if (fs::is_empty(particles, ec)) fs::remove(particles, ec);
+}
+
+}  // namespace sph
