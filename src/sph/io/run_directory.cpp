@@ -57,7 +57,7 @@ void require_regular_file(const fs::path& path, const std::string& what) {
     return;
   }
   if (status.type() == fs::file_type::not_found)
-    throw InputError(fmt::format("error: {}: no such {}", path.string(), what));
+    throw InputError(fmt::format("error: {}: cannot open the {}", path.string(), what));
   throw InputError(fmt::format("error: {}: the {} is {}, not a regular file", path.string(), what, file_kind(status)));
 }
 
