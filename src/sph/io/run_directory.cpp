@@ -74,9 +74,13 @@ void check_output_directory(const fs::path& dir, bool resume) {
     throw InputError(fmt::format("error: run directory {} is {}, not a directory; choose another with -o", dir.string(),
                                  file_kind(status)));
   if (resume || fs::exists(dir / "config.toml")) return;
+  // Before a run writes its config.toml, only these can be sphlab's: the lock, a study's
+  // case.toml, run.log and failure note, and temporaries. A timeseries.csv without a
+  // config.toml is someone else's.
+  constexpr std::array<std::string_view, 4> before_config{".sphlab.lock", "case.toml", "run.log", "study_failure.txt"};
   for (const fs::directory_entry& entry : fs::directory_iterator(dir, ec)) {
     const std::string name = entry.path().filename().string();
-    if (!is_sphlab_run_file(name))
+    if (!is_temporary(name) && std::find(before_config.begin(), before_config.end(), name) == before_config.end())
       throw InputError(fmt::format("error: run directory {} is not empty and is not a sphlab run (it holds {}); sphlab "
                                    "will not write over files it did not write: choose a new or empty directory with -o",
                                    dir.string(), name));
