@@ -39,10 +39,9 @@ TEST_F(RunDirectory, RefusesADirectoryOfSomeoneElsesFiles) {
   std::ofstream(dir_ / "case.toml") << "";  // a study's case directory before its first run
   std::ofstream(dir_ / "run.log") << "";
   EXPECT_NO_THROW(sph::check_output_directory(dir_, false));
-  std::ofstream(dir_ / "timeseries.csv") << "my own data\n";
-  std::ofstream(dir_ / "notes.txt") << "mine\n";
+  std::ofstream(dir_ / "timeseries.csv") << "my own data\n";  // without config.toml: not a run's
   const std::string m = message_of([&] { sph::check_output_directory(dir_, false); });
-  EXPECT_NE(m.find("is not empty and is not a sphlab run (it holds notes.txt)"), std::string::npos) << m;
+  EXPECT_NE(m.find("is not empty and is not a sphlab run (it holds timeseries.csv)"), std::string::npos) << m;
   std::ofstream(dir_ / "config.toml") << "";  // a sphlab run: its own checks apply
   EXPECT_NO_THROW(sph::check_output_directory(dir_, false));
   std::ofstream(dir_ / "file") << "";
