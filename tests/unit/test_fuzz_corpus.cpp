@@ -14,13 +14,14 @@
 
 #include "sph/core/error.hpp"
 #include "sph/io/case_loader.hpp"
+#include "../../fuzz/preflight_input.hpp"
 
 namespace sph {
 namespace {
 
-std::vector<std::filesystem::path> corpus_files() {
+std::vector<std::filesystem::path> corpus_files(const char* directory = SPHLAB_SOURCE_DIR "/fuzz/corpus") {
   std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(SPHLAB_SOURCE_DIR "/fuzz/corpus"))
+  for (const auto& entry : std::filesystem::directory_iterator(directory))
     if (entry.is_regular_file()) files.push_back(entry.path());
   std::sort(files.begin(), files.end());
   return files;
@@ -55,6 +56,30 @@ TEST(FuzzCorpus, EveryInputLoadsOrThrowsInputError) {
     }
   }
   EXPECT_GE(good, 5);  // both outcomes are exercised
+  EXPECT_GE(bad, 10);
+}
+
+// The seeds of the second target (fuzz/fuzz_preflight.cpp): loader + #set overrides + size
+// preflight + lattice. good_* must pass (and, when small, build a lattice of the counted
+// size), bad_* must be refused with sph::InputError; nothing may throw anything else.
+TEST(FuzzCorpus, EveryPreflightInputPassesOrIsRefused) {
+  const auto files = corpus_files(SPHLAB_SOURCE_DIR "/fuzz/corpus_preflight");
+  ASSERT_GE(files.size(), 15u);
+  int good = 0, bad = 0;
+  for (const auto& path : files) {
+    const std::string name = path.filename().string();
+    const bool must_pass = name.starts_with("good_"), must_fail = name.starts_with("bad_");
+    good += must_pass;
+    bad += must_fail;
+    try {
+      const bool passed = sph_fuzz::run_preflight_input(read_bytes(path));
+      if (must_pass) EXPECT_TRUE(passed) << name << " was refused";
+      if (must_fail) EXPECT_FALSE(passed) << name << " passed but should have been refused";
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << name << ": " << e.what();
+    }
+  }
+  EXPECT_GE(good, 3);
   EXPECT_GE(bad, 10);
 }
 
