@@ -1,5 +1,7 @@
 #include "sph/analysis/run_summary.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 #include "sph/analysis/advice.hpp"
@@ -53,6 +55,10 @@ AveragingWindow averaging_window(const CaseConfig& config, const CsvTable& table
     }
   }
   w.rows = t.size() > w.first_row ? t.size() - w.first_row : 0;
+  if (w.rows == 0) {  // never "steady" over nothing
+    w.steady = false;
+    w.reason = fmt::format("no row of timeseries.csv in the averaging window (the last is at t = {})", t.back());
+  }
   if (w.rows > 0) {
     w.t_begin = t[w.first_row];
     w.t_end = t.back();
