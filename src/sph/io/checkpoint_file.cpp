@@ -159,6 +159,14 @@ void CheckpointWriter::write(const std::filesystem::path& path) const {
 // ---------------------------------------------------------------- reader
 
 CheckpointReader CheckpointReader::read(const std::filesystem::path& path) {
+  // A directory opens as an ifstream and fails later with "basic_filebuf::underflow"; a FIFO
+  // would block: name the path instead.
+  std::error_code ec;
+  if (const auto type = std::filesystem::status(path, ec).type();
+      type != std::filesystem::file_type::regular && type != std::filesystem::file_type::not_found)
+    throw RuntimeError(fmt::format("checkpoint {} is not a regular file ({}); remove it and start the run again "
+                                   "with --overwrite",
+                                   path.string(), type == std::filesystem::file_type::directory ? "a directory" : "a special file"));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw_io_error("open checkpoint", path, errno);
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
