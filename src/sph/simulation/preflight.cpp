@@ -105,10 +105,12 @@ ProblemSize problem_size(const CaseConfig& config, const ParticleCounter& count,
                        "have a neighbour; keep kernel.cutoff / domain.reference_spacing at least 1 (the paper: 1 / 0.3)",
                        c.kernel.cutoff, a, c.domain.reference_spacing, cutoff, a));
   if (!(c.domain.length >= 2.0 * radius))
-    refuse(source, fmt::format("domain.length = {} must be at least 2 search radii, 2 x kernel.cutoff at this "
-                               "resolution {:.4g} x (1 + neighbors.skin = {}) = {:.4g}, for the periodic neighbour grid; "
-                               "raise domain.length or lower kernel.cutoff",
-                               c.domain.length, cutoff, c.neighbors.skin, 2.0 * radius));
+    refuse(source, fmt::format("domain.length = {} must be at least 2 search radii for the periodic neighbour grid: "
+                               "2 x the cut-off at this resolution (kernel.cutoff = {} x domain.spacing = {} / "
+                               "domain.reference_spacing = {}, i.e. {:.4g}) x (1 + neighbors.skin = {}) = {:.4g}; raise "
+                               "domain.length or lower kernel.cutoff",
+                               c.domain.length, c.kernel.cutoff, a, c.domain.reference_spacing, cutoff,
+                               c.neighbors.skin, 2.0 * radius));
   s.neighbours = to_int64(std::ceil(neighbours));
   if (c.fluid.tait_gamma > 100.0)
     refuse(source, fmt::format("fluid.tait_gamma = {} is over 100: (rho/rho0)^gamma would overflow; water is 7",
