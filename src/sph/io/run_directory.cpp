@@ -32,6 +32,7 @@ bool is_snapshot(std::string_view name) {
 
 std::string file_kind(const fs::file_status& status) {
   switch (status.type()) {
+    case fs::file_type::regular: return "a file";
     case fs::file_type::directory: return "a directory";
     case fs::file_type::fifo: return "a FIFO";
     case fs::file_type::socket: return "a socket";

@@ -225,8 +225,9 @@ void check_time_step(const CaseConfig& config, bool allow_unstable, double max_i
 
 nlohmann::json run_case(const CaseConfig& config, const RunOptions& options, std::ostream& log) {
   const fs::path dir = options.directory;
-  const ProblemSize size = preflight(config, options.source);  // before anything is allocated
-  (void)size;
+  (void)preflight(config, options.source);  // the size and cross-key checks, before anything is allocated
+  if (options.resume) check_resumable(dir);  // refused directories before any output
+  else check_output_directory(dir, false);
   const Advice advice = advise(config);
   if (!options.quiet) {
     log << fmt::format("sphlab {} ({}) — plane Couette flow, {} fluid particles, {} threads\n", version_string,
@@ -235,8 +236,6 @@ nlohmann::json run_case(const CaseConfig& config, const RunOptions& options, std
     log.flush();
   }
   check_time_step(config, options.allow_unstable, 0.0);
-  if (options.resume) check_resumable(dir);
-  else check_output_directory(dir, false);
   fs::create_directories(dir);
   const DirectoryLock lock(dir);  // until the run's last file is written: one writer per directory
   prepare_directory(dir, options);
