@@ -115,6 +115,9 @@ ProblemSize problem_size(const CaseConfig& config, const ParticleCounter& count,
   if (c.fluid.tait_gamma > 100.0)
     refuse(source, fmt::format("fluid.tait_gamma = {} is over 100: (rho/rho0)^gamma would overflow; water is 7",
                                c.fluid.tait_gamma));
+  // The scene's size before the checks that divide by it (a spacing of 1e-300 is a lattice
+  // of 1e300 particles, not a NaN density).
+  const ParticleCount n = count(config);
   // The lattice's own density m / (a^2 sqrt(3)/2) is what the summation density (eq. 4) gives
   // at step 0: far from fluid.density, the guard would stop the run at once.
   const double lattice_density = c.fluid.particle_mass * scale * scale / (a * a * std::sqrt(3.0) / 2.0);
@@ -133,7 +136,6 @@ ProblemSize problem_size(const CaseConfig& config, const ParticleCounter& count,
                                c.analysis.average_from, c.time.end));
 
   // ---- particles, cells, memory ----
-  const ParticleCount n = count(config);
   s.fluid = n.fluid;
   s.boundary = n.boundary;
   s.particles = add(n.fluid, n.boundary);
