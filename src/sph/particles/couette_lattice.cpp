@@ -39,10 +39,10 @@ void check_lattice_extent(const CaseConfig& config, double max_particles, double
       per_column < 1e15 && particles <= max_particles)
     return;
   throw InputError(fmt::format(
-      "error: the lattice would hold about {} particles ({:.3g} columns of {:.3g}: domain.width = {}, "
+      "error: the lattice would hold {} particles ({:.3g} columns of {:.3g}: domain.width = {}, "
       "domain.length = {}, domain.spacing = {}, wall layers of kernel.cutoff * domain.spacing / "
       "domain.reference_spacing = {:.4g}); the limit is {:.0f} particles (docs/reliability.md)",
-      std::isfinite(particles) ? fmt::format("{:.3g}", particles) : std::string("more than 1e308"), columns, per_column, L, config.domain.length, config.domain.spacing, res.cutoff, limit));
+      std::isfinite(particles) ? fmt::format("about {:.3g}", particles) : std::string("more than 1e308"), columns, per_column, L, config.domain.length, config.domain.spacing, res.cutoff, limit));
 }
 
 /// The x positions of the lattice columns, with the kind of particle each holds.
