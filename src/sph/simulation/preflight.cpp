@@ -140,7 +140,7 @@ ProblemSize problem_size(const CaseConfig& config, const ParticleCounter& count,
   s.boundary = n.boundary;
   s.particles = add(n.fluid, n.boundary);
   const double extent = c.domain.width + 2.0 * cutoff;
-  s.cells = mul(to_int64(extent / radius) + 1, to_int64(c.domain.length / radius));
+  s.cells = mul(add(to_int64(extent / radius), 1), to_int64(c.domain.length / radius));
   // Per particle: the arrays (Particles: 10 doubles, kind, id), the step's own arrays, the
   // list's sort and build arrays, two copies kept by run_case (last good state, last build)
   // and the snapshot's fields: 600 bytes is generous. Per neighbour: half lists (index and
@@ -156,7 +156,7 @@ ProblemSize problem_size(const CaseConfig& config, const ParticleCounter& count,
   s.profiles = add(events(output_interval_steps(c.output.profiles_every, dt), first, last), from_start ? 1 : 0);
   s.snapshots = add(events(output_interval_steps(c.output.snapshots_every, dt), first, last), from_start ? 1 : 0);
   s.checkpoints = events(output_interval_steps(c.output.checkpoint_every, dt), first, last);
-  const std::int64_t bins = to_int64(c.domain.width / (0.25 * a * std::sqrt(3.0) / 2.0)) + 2;
+  const std::int64_t bins = add(to_int64(c.domain.width / (0.25 * a * std::sqrt(3.0) / 2.0)), 2);
   s.output_bytes = add(add(mul(s.rows, 22 * 24), mul(mul(s.profiles, bins), 5 * 24)),
                        mul(s.snapshots, mul(s.particles, 80)));
   return s;
