@@ -299,7 +299,8 @@ nlohmann::json run_case(const CaseConfig& config, const RunOptions& options, std
     if (step != first && step % rebuilds == 0) sim.rebuild_neighbors();
     if (sim.neighbors().builds() != builds_seen) {
       builds_seen = sim.neighbors().builds();
-      built = {sim.particles(), step};
+      built.particles = sim.particles();  // copy-assigned: reuses the buffers
+      built.step = step;
     }
   };
   auto write_outputs = [&](std::int64_t step) {
