@@ -85,8 +85,13 @@ if(SPHLAB_PYTHON)
     set(SPHLAB_PYTHON_BUILD_DIR ${CMAKE_BINARY_DIR}/python)
     set(SPHLAB_PYTHON_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages CACHE STRING
         "where cmake --install puts the packages sphlab and sphlab_plots (relative to the prefix)")
-    # The library goes into a shared module: position-independent code (no change of values).
+    # The library goes into a shared module: position-independent code. -fPIC alone lets GCC
+    # assume any global function may be interposed, so it stops inlining them, which changes
+    # where it fuses multiply-adds and so the last bits of the observers' numbers;
+    # -fno-semantic-interposition keeps the inlining (and the numbers) of the non-PIC build
+    # (tests/integration/test_couette_regression.cpp checks them).
     set_target_properties(sphlab_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    target_compile_options(sphlab_lib PRIVATE -fno-semantic-interposition)
     pybind11_add_module(_sphlab ${CMAKE_SOURCE_DIR}/python/sphlab/_sphlab.cpp)
     target_link_libraries(_sphlab PRIVATE sphlab_lib)
     add_dependencies(_sphlab sphlab)
@@ -179,4 +184,9 @@ if(SPHLAB_FUZZ)
   target_link_libraries(fuzz_case_loader PRIVATE sphlab_lib)
   target_compile_options(fuzz_case_loader PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_case_loader PRIVATE -fsanitize=fuzzer)
+  # The whole preflight: loader + --set overrides + size preflight + lattice (issue 12).
+  add_executable(fuzz_preflight ${CMAKE_SOURCE_DIR}/fuzz/fuzz_preflight.cpp)
+  target_link_libraries(fuzz_preflight PRIVATE sphlab_lib)
+  target_compile_options(fuzz_preflight PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_preflight PRIVATE -fsanitize=fuzzer)
 endif()

@@ -14,7 +14,9 @@
 #include "sph/analysis/prediction.hpp"
 #include "sph/analysis/prediction_check.hpp"
 #include "sph/core/error.hpp"
+#include "sph/io/run_directory.hpp"
 #include "sph/particles/couette_lattice.hpp"
+#include "sph/simulation/preflight.hpp"
 
 namespace {
 
@@ -38,6 +40,8 @@ const sphlab_cli::CommandRegistration registration(20, [](CLI::App& app) -> std:
   cmd->add_option("--measured", args->measured, "measured curves to predict from (default data/measured_mu_ratio.csv)");
   return [args] {
     const sph::CaseConfig config = sphlab_cli::load_case(args->case_file, args->sets);
+    (void)sph::preflight(config, sphlab_cli::case_source(args->case_file));  // before any lattice loop
+    if (!args->measured.empty()) sph::require_regular_file(args->measured, "measured-curves file (--measured)");
     std::cout << fmt::format("sphlab advise — {}, {} fluid particles\n", sph::scene_description(config.scene.type),
                              sph::make_scene(config).particles.n_fluid);
     const sph::Advice advice = sph::advise(config);

@@ -17,6 +17,7 @@
 #include "sph/io/case_keys.hpp"
 #include "sph/io/did_you_mean.hpp"
 #include "sph/scenes/scene_defaults.hpp"
+#include "sph/io/run_directory.hpp"
 
 namespace sph {
 namespace {
@@ -399,6 +400,7 @@ CaseConfig load_case_string(std::string_view toml_text, const std::string& sourc
 }
 
 CaseConfig load_case_file(const std::string& path, std::optional<SceneType> scene) {
+  require_regular_file(path, "case file");  // a directory or FIFO is not read as an empty case
   std::ifstream file(path, std::ios::binary);
   if (!file) fail(path, "cannot open the case file");
   std::ostringstream text;

@@ -7,6 +7,7 @@
 #include <functional>
 #include <iosfwd>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "sph/core/error.hpp"
 #include "sph/simulation/case_config.hpp"
@@ -21,6 +22,7 @@ struct RunOptions {
   bool progress = true;         ///< progress line on stderr
   bool plot = true;             ///< draw profiles.png with python/plot_profiles.py
   bool quiet = false;           ///< no header and summary on the log stream
+  std::string source = "the case";  ///< names the case in preflight messages (its file)
   /// Called after every step with the step index and time (the Python module's progress and
   /// Ctrl-C check). Returning true stops the run cleanly: outputs flushed, a checkpoint taken
   /// (continue with resume), then RunStopped is thrown.
@@ -33,8 +35,10 @@ struct RunStopped : RuntimeError {
 };
 
 /// Runs the case and returns the summary (also written to summary.json). Throws InputError
-/// for a refused case (stability preflight, occupied directory), InstabilityError when the
-/// run goes unstable (the last good state is written first), RuntimeError for I/O failures.
+/// for a refused case (size and stability preflights, occupied or foreign directory, a resume
+/// without checkpoint or to an earlier end), InstabilityError when the run goes unstable (the
+/// last good state is written first), RuntimeError for I/O failures, StopRequested after a
+/// SIGINT/SIGTERM (checkpoint and outputs written first; no summary).
 nlohmann::json run_case(const CaseConfig& config, const RunOptions& options, std::ostream& log);
 
 /// Checks the stability preflight (docs/reliability.md); throws InputError when dt exceeds a
