@@ -226,6 +226,10 @@ PYBIND11_MODULE(_sphlab, m) {
       PyErr_SetString(input_error.ptr(), e.what());
     } catch (const sph::InstabilityError& e) {
       PyErr_SetString(instability_error.ptr(), e.what());
+    } catch (const sph::StopRequested& e) {
+      // Ctrl-C (or SIGTERM) while run_case held the signals: it has finished its step and
+      // written its checkpoint; in Python that is a KeyboardInterrupt.
+      PyErr_SetString(PyExc_KeyboardInterrupt, e.what());
     }
   });
 

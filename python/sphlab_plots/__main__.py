@@ -10,6 +10,10 @@ from . import common
 
 
 def main(argv=None):
+    argv = sys.argv[1:] if argv is None else argv
+    if argv[:1] == ["flows"]:  # the flows study's figure (sphlab flows)
+        from .flows import main as flows_main
+        return flows_main(argv[1:])
     p = argparse.ArgumentParser(prog="python3 -m sphlab_plots")
     p.add_argument("command", choices=["plot", "report"])
     p.add_argument("directory")

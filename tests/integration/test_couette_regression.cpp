@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <ostream>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -49,6 +50,8 @@ std::string slurp(const fs::path& p) {
   s << in.rdbuf();
   return s.str();
 }
+
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 class CouetteRegression : public ::testing::TestWithParam<Case> {};
 

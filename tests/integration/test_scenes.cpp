@@ -3,6 +3,7 @@
 // Taylor-Green decay, the cavity against Ghia et al. (1982).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <utility>
@@ -10,6 +11,7 @@
 #include "sph/analysis/poiseuille_series.hpp"
 #include "sph/analysis/velocity_profile.hpp"
 #include "sph/scenes/scene.hpp"
+#include "sph/scenes/scene_defaults.hpp"
 #include "sph/simulation/observation.hpp"
 #include "sph/simulation/simulation.hpp"
 
@@ -58,6 +60,49 @@ TEST(RotatedChannel, WallsNormalToYWithPeriodicXGiveTheSameFlow) {
   EXPECT_LT(dv, 1e-12 * 0.2);
   EXPECT_LT(dx, 1e-12 * 0.3);
   EXPECT_GT(turned.neighbors().builds(), 1);  // the lists were rebuilt across the x seam
+}
+
+TEST(PoiseuilleScene, FollowsTheStartUpSeriesThenTheParabola) {
+  // The scene's defaults: the paper's channel, K = 1.625, g = 0.016 (steady centreline 0.2),
+  // nu0 gamma_dot/K = 0.049 at the wall (Newtonian by the paper's criterion). The binned v_y
+  // against the analytic start-up series (analysis/poiseuille_series.hpp) during the start-up
+  // (t = 10, mid-transient) and near steady state (t = 100, e^-9.9 of the slowest mode left).
+  sph::CaseConfig c = sph::scene_defaults(sph::SceneType::poiseuille);
+  sph::Simulation sim(c);
+  const double L = c.domain.width, nu = c.fluid.viscosity, g = c.fluid.body_force[1], U = g * L * L / (8.0 * nu);
+  const auto edges = sph::column_bin_edges(std::span<const double>(sim.particles().x.data(), sim.particles().n_fluid),
+                                           L, 0.05);
+  auto worst = [&] {
+    double w = 0.0;
+    for (const auto& b : sph::velocity_profile(sim.particles(), edges))
+      w = std::max(w, std::abs(b.v_mean - sph::poiseuille_series_velocity(std::clamp(b.x, 0.0, L), sim.time(), L, nu, g)));
+    return w / U;
+  };
+  while (sim.time() < 10.0 - 1e-9) sim.step();
+  // Measured 0.9% of U at t = 10 and 0.5% at t = 100 (the start-up lags slightly; the steady
+  // profile carries the 0.4% lower effective viscosity of this resolution, see
+  // docs/flows/README.md): 2% and 1% bound them with room for round-off-level changes.
+  EXPECT_LT(worst(), 0.02);
+  while (sim.time() < 100.0 - 1e-9) sim.step();
+  EXPECT_LT(worst(), 0.01);
+}
+
+TEST(TaylorGreenScene, DecaysAtTheNewtonianRateInTheNewtonianRegime) {
+  // The scene's defaults (paper units, 30 x 30, U = 0.2, K = 1.625: nu0 gamma_dot/K = 0.086):
+  // the kinetic energy decays as exp(-16 pi^2 nu t / L^2). nu_eff / nu0 from the energies at
+  // t = 0.2 and 1.2 (after the first acoustic adjustment of the uniform initial density):
+  // measured 0.992; the smoothing error of Morris's term at h/L = 1/27 is below 1% (0.993 at
+  // a = 0.3, 0.995 at a = 0.15 in the flows study), so 2% is the bound.
+  const sph::CaseConfig c = sph::scene_defaults(sph::SceneType::taylor_green);
+  sph::Simulation sim(c);
+  auto energy = [&] { return sph::observe_flow(sim).kinetic_energy; };
+  while (sim.time() < 0.2 - 1e-9) sim.step();
+  const double e0 = energy(), t0 = sim.time();
+  while (sim.time() < 1.2 - 1e-9) sim.step();
+  const double rate = std::log(e0 / energy()) / (sim.time() - t0);
+  const double L = c.domain.width;
+  const double nu_ratio = rate * L * L / (16.0 * std::numbers::pi * std::numbers::pi * c.fluid.viscosity);
+  EXPECT_NEAR(nu_ratio, 1.0, 0.02);
 }
 
 }  // namespace

@@ -46,7 +46,7 @@ def test_ctrl_c_stops_a_run_with_its_checkpoint(tmp_path):
     p.send_signal(signal.SIGINT)
     out, err = p.communicate(timeout=60)
     assert p.returncode == 130, (out, err)
-    assert "INTERRUPTED: stopped at t = " in out
+    assert "INTERRUPTED: stopped" in out and " at t = " in out
     assert "--resume" in out
     assert (directory / "checkpoint.bin").exists()
     assert not (directory / "summary.json").exists()

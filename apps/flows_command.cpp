@@ -1,0 +1,87 @@
+// sphlab flows [--scene S]... [-j JOBS] [--no-run]: does the paper's number nu0 gamma_dot / K
+// predict the error beyond Couette? Runs the studies in studies/flows/ (resumable: finished
+// cases are reused) and draws docs/flows/flows.png with its tables (python/sphlab_plots/flows.py),
+// beside the Couette Fig. 5 curve shipped in data/measured_mu_ratio.csv.
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+#include <set>
+#include <thread>
+
+#include "cli_common.hpp"
+#include "command_registry.hpp"
+#include "sph/core/error.hpp"
+#include "sph/simulation/plot.hpp"
+#include "sph/study/study_results.hpp"
+#include "sph/study/study_runner.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::vector<std::string> flow_scenes{"poiseuille", "taylor_green", "cavity"};
+
+struct FlowsArguments {
+  std::vector<std::string> scenes;
+  int jobs = 0, threads = 1;
+  std::string runs = "runs/flows", out;
+  bool no_run = false;
+};
+
+int flows(const FlowsArguments& a) {
+  const fs::path source = SPHLAB_SOURCE_DIR;
+  const fs::path out = a.out.empty() ? source / "docs" / "flows" : fs::path(a.out);
+  const std::vector<std::string> scenes = a.scenes.empty() ? flow_scenes : a.scenes;
+  int failures = 0;
+  for (const std::string& scene : scenes) {
+    const fs::path file = source / "studies" / "flows" / (scene + ".toml");
+    const sph::StudySpec spec = sph::load_study_file(file);
+    const auto cases = sph::expand_study(spec);
+    sph::StudyRunOptions options;
+    options.directory = fs::path(a.runs) / scene;
+    options.threads = a.threads;
+    options.jobs = a.jobs > 0 ? a.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / a.threads);
+    options.after_each_case = [&] { sph::write_results(spec, cases, options.directory); };
+    if (!a.no_run) {
+      std::cout << fmt::format("study {} ({}): {} cases in {}\n", spec.name, file.string(), cases.size(),
+                               options.directory.string());
+      const sph::StudyRunReport report = sph::run_study_cases(spec, cases, options, std::cerr);
+      // A case that stops unstable is a result here (the elastic regime), recorded as failed.
+      failures += static_cast<int>(report.failed);
+      std::cout << fmt::format("  {} run, {} skipped, {} failed, {:.0f} s\n", report.ran, report.skipped, report.failed,
+                               report.wall_seconds);
+    }
+    sph::write_results(spec, cases, options.directory);
+  }
+  std::vector<std::string> args{"flows", "--runs", a.runs, "--out", out.string(), "--data",
+                                (source / "data").string()};
+  const std::string command = sph::plot_package_command(args);
+  if (command.empty()) {
+    std::cerr << "error: figure not drawn: " << sph::plot_python_problem() << "\n";
+    return 1;
+  }
+  std::cout << command << "\n";
+  const int status = sph::run_shell(command);
+  if (status != 0) std::cerr << fmt::format("error: sphlab_plots flows failed with exit status {}\n", status);
+  if (failures > 0) std::cout << fmt::format("{} case(s) stopped (see their run.log; counted in the tables)\n", failures);
+  return status != 0 ? 1 : 0;
+}
+
+const sphlab_cli::CommandRegistration registration(45, [](CLI::App& app) -> std::function<int()> {
+  auto args = std::make_shared<FlowsArguments>();
+  auto* cmd = app.add_subcommand(
+      "flows", "test the paper's nu0*gamma_dot/K beyond Couette: run studies/flows/*.toml (finished runs are reused) "
+               "and draw docs/flows/flows.png with its tables (docs/flows/README.md)");
+  cmd->add_option("--scene", args->scenes, "poiseuille, taylor_green or cavity (repeatable; default all)")
+      ->check(CLI::IsMember(flow_scenes));
+  cmd->add_option("-j,--jobs", args->jobs, "cases at once (default one per core)")->check(CLI::Range(1, sphlab_cli::max_jobs));
+  cmd->add_option("--threads", args->threads, "OpenMP threads per case (default 1)")
+      ->check(CLI::Range(1, sphlab_cli::max_threads));
+  cmd->add_option("--runs", args->runs, "where the study directories go (default runs/flows)");
+  cmd->add_option("--out", args->out, "where the figure and tables go (default the source tree's docs/flows)");
+  cmd->add_flag("--no-run", args->no_run, "only draw from the runs there are");
+  return [args] { return flows(*args); };
+});
+
+}  // namespace
