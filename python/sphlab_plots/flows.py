@@ -130,13 +130,18 @@ def main(argv=None):
     table(out, "Taylor-Green: nu_eff/nu0 from the kinetic-energy decay rate",
           ["a", "K", "U", "ratio (t = 0)", "nu_eff/nu0", "stderr", "ratio = 3e-3 at t", "status"], lines)
     lines = []
-    for r in sorted(cavity, key=lambda r: (resolution(r), num(r, "ratio"))):
-        lines.append([f"{round(1 / resolution(r))}^2", f"{num(r, 'fluid.stiffness'):g}", f"{num(r, 'ratio'):.3g}",
+    for r in sorted(cavity, key=lambda r: (resolution(r), -num(r, "fluid.stiffness"))):
+        ratio = num(r, "ratio")
+        # A stopped run has no summary: the study's nu0 U / (L K) = 0.01 / K (Re = 100, unit box).
+        ratio_text = f"{ratio:.3g}" if ratio == ratio else f"{0.01 / num(r, 'fluid.stiffness'):.3g}*"
+        lines.append([f"{round(1 / resolution(r))}^2", f"{num(r, 'fluid.stiffness'):g}", ratio_text,
                       cell(num(r, "mach"), ".2g"), cell(num(r, "ghia_u_rms"), ".3f"),
                       cell(num(r, "ghia_u_max_error"), ".3f"), cell(num(r, "ghia_v_rms"), ".3f"),
                       cell(num(r, "ghia_v_max_error"), ".3f"), r.get("status", "")])
     table(out, "Cavity, Re = 100: centreline differences from Ghia et al. (1982), units of U",
           ["particles", "K", "ratio", "Ma", "u rms", "u max", "v rms", "v max", "status"], lines)
+    out.append("\\* from the study's nu0 U / (L K) = 0.01 / K: a run that stopped unstable writes no summary "
+               "(its run.log has the diagnosis).\n")
     with open(os.path.join(a.out, "tables.md"), "w", encoding="utf-8") as handle:
         handle.write("\n".join(out) + "\n")
     print(f"wrote {os.path.join(a.out, 'flows.png')} and {os.path.join(a.out, 'tables.md')}")
