@@ -136,7 +136,13 @@ foreach(tier unit integration validation)
     target_compile_definitions(${tier}_tests PRIVATE SPHLAB_BINARY_DIR="${CMAKE_BINARY_DIR}"
                                SPHLAB_EXE="$<TARGET_FILE:sphlab>")
     add_dependencies(${tier}_tests sphlab)
-    gtest_discover_tests(${tier}_tests PROPERTIES LABELS ${tier} DISCOVERY_TIMEOUT 60)
+    # ctest -j2 runs two tests at once; each with an OpenMP team of all cores, the oversubscribed
+    # teams wait at their barriers 10-30x longer (measured: Fig3Integrators 3 s alone, 106 s
+    # under ctest -j2; passive waiting was slower still). One thread per test by default changes
+    # no number (the results do not depend on the thread count); the tests of 1 against 2
+    # threads set their counts themselves.
+    gtest_discover_tests(${tier}_tests PROPERTIES LABELS ${tier} DISCOVERY_TIMEOUT 60
+                         ENVIRONMENT "OMP_NUM_THREADS=1")
   endif()
 endforeach()
 
@@ -150,7 +156,7 @@ endif()
 if(SPHLAB_TEST_PYTHON)
   add_test(NAME python.plot_paper
            COMMAND ${SPHLAB_TEST_PYTHON} -m unittest discover -s ${CMAKE_SOURCE_DIR}/tests/python -v)
-  set_tests_properties(python.plot_paper PROPERTIES LABELS python)
+  set_tests_properties(python.plot_paper PROPERTIES LABELS python ENVIRONMENT "OMP_NUM_THREADS=1")
 endif()
 # The Python module's tests (label python_module; pytest, Debian's python3-pytest), and the
 # report in a real browser (headless chromium; skipped with a message where it is absent).
@@ -163,7 +169,7 @@ if(SPHLAB_PYTHON_BUILT)
            COMMAND ${Python_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider ${SPHLAB_PYTEST_DIR}/test_plots.py
                    ${SPHLAB_PYTEST_DIR}/test_report_browser.py)
   set_tests_properties(python.module python.plots_and_report PROPERTIES LABELS python_module
-                       ENVIRONMENT "PYTHONPATH=${SPHLAB_PYTHON_BUILD_DIR};SPHLAB_EXE=$<TARGET_FILE:sphlab>")
+                       ENVIRONMENT "PYTHONPATH=${SPHLAB_PYTHON_BUILD_DIR};SPHLAB_EXE=$<TARGET_FILE:sphlab>;OMP_NUM_THREADS=1")
 endif()
 
 # ---- benchmarks ----
