@@ -10,7 +10,10 @@
 
 #include "sph/analysis/poiseuille_series.hpp"
 #include "sph/analysis/velocity_profile.hpp"
+#include "sph/core/error.hpp"
+#include "sph/io/checkpoint_file.hpp"
 #include "sph/scenes/scene.hpp"
+#include "sph/simulation/state_checkpoint.hpp"
 #include "sph/scenes/scene_defaults.hpp"
 #include "sph/simulation/observation.hpp"
 #include "sph/simulation/simulation.hpp"
@@ -103,6 +106,24 @@ TEST(TaylorGreenScene, DecaysAtTheNewtonianRateInTheNewtonianRegime) {
   const double L = c.domain.width;
   const double nu_ratio = rate * L * L / (16.0 * std::numbers::pi * std::numbers::pi * c.fluid.viscosity);
   EXPECT_NEAR(nu_ratio, 1.0, 0.02);
+}
+
+TEST(SceneCheckpoints, OldCheckpointsWithoutASceneAreRefusedClearly) {
+  // A checkpoint of an sphlab before the scenes has no "scene" entry and left/right kinds.
+  const std::filesystem::path path = std::filesystem::path(SPHLAB_BINARY_DIR) / "test-runs" / "old-checkpoint.bin";
+  std::filesystem::create_directories(path.parent_path());
+  sph::CheckpointWriter w("sphlab 0.1.0 (719adf5)");
+  w.add("physics", std::string("whatever"));
+  w.add("step", std::int64_t{10});
+  w.write(path);
+  sph::Simulation sim(sph::CaseConfig{});
+  try {
+    sph::load_checkpoint(sim, path);
+    FAIL() << "an old checkpoint was accepted";
+  } catch (const sph::RuntimeError& e) {
+    EXPECT_NE(std::string(e.what()).find("from before scenes"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 #include <sys/wait.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <fmt/format.h>
 #include <string>
 
@@ -26,4 +28,36 @@ TEST(ShippedCases, EachRunsOneStep) {
     EXPECT_TRUE(fs::exists(dir / "summary.json")) << entry.path();
   }
   EXPECT_GE(cases, 10);
+}
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int run(const std::string& arguments) {
+  const int status = std::system(fmt::format("{} {} > /dev/null 2>&1", SPHLAB_EXE, arguments).c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace
+
+TEST(SceneCheckpoints, AResumedTaylorGreenAndCavityEqualAnUninterruptedRun) {
+  // Checkpoints carry the scene (its walls, x0/y0, the last list build): a run stopped at
+  // half time and resumed writes the same timeseries.csv, byte for byte, as one run through.
+  for (const std::string scene : {"taylor_green", "cavity"}) {
+    const fs::path root = fs::path(SPHLAB_BINARY_DIR) / "test-runs" / ("resume-" + scene);
+    const std::string common = fmt::format(
+        "--no-plot -q --overwrite --set scene.type={} --set output.every=0.02 --set output.snapshots_every=0 {}", scene,
+        scene == "cavity" ? "--set domain.spacing=0.05 --set time.dt=0.000625" : "");
+    const std::string whole = (root / "whole").string(), parts = (root / "parts").string();
+    ASSERT_EQ(run(fmt::format("run -o {} {} --set time.end=0.4 --set output.checkpoint_every=0.2", whole, common)), 0);
+    ASSERT_EQ(run(fmt::format("run -o {} {} --set time.end=0.2 --set output.checkpoint_every=0.2", parts, common)), 0);
+    ASSERT_EQ(run(fmt::format("run --resume {} --no-plot -q --set time.end=0.4", parts)), 0);
+    EXPECT_EQ(slurp(fs::path(whole) / "timeseries.csv"), slurp(fs::path(parts) / "timeseries.csv")) << scene;
+  }
 }

@@ -86,9 +86,7 @@ namespace {
 class CavityObserver final : public SceneObserver {
  public:
   [[nodiscard]] std::vector<std::string> timeseries_columns() const override {
-    std::vector<std::string> columns = common_timeseries_columns;
-    for (const char* name : {"lid_fx", "lid_fy", "centre_u", "centre_v"}) columns.emplace_back(name);
-    return columns;
+    return with_common_columns({"lid_fx", "lid_fy", "centre_u", "centre_v"});
   }
 
   [[nodiscard]] std::vector<std::optional<double>> timeseries_row(const Simulation& sim,

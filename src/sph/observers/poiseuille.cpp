@@ -27,11 +27,8 @@ class PoiseuilleObserver final : public SceneObserver {
   }
 
   [[nodiscard]] std::vector<std::string> timeseries_columns() const override {
-    std::vector<std::string> columns = common_timeseries_columns;
-    for (const char* name : {"wall_fy", "mu_ratio", "centreline_velocity", "centreline_v_series", "profile_error",
-                             "body_force_power"})
-      columns.emplace_back(name);
-    return columns;
+    return with_common_columns(
+        {"wall_fy", "mu_ratio", "centreline_velocity", "centreline_v_series", "profile_error", "body_force_power"});
   }
 
   [[nodiscard]] std::vector<std::optional<double>> timeseries_row(const Simulation& sim,

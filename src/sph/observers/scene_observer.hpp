@@ -23,6 +23,13 @@ namespace sph {
 inline const std::vector<std::string> common_timeseries_columns{
     "t", "kinetic_energy", "momentum_x", "momentum_y", "density_deviation", "max_speed", "dissipation_total"};
 
+/// The common columns followed by a scene's own.
+inline std::vector<std::string> with_common_columns(std::initializer_list<const char*> own) {
+  std::vector<std::string> columns = common_timeseries_columns;
+  columns.insert(columns.end(), own.begin(), own.end());
+  return columns;
+}
+
 class SceneObserver {
  public:
   virtual ~SceneObserver() = default;

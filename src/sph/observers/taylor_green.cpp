@@ -19,11 +19,8 @@ constexpr double pi = std::numbers::pi;
 class TaylorGreenObserver final : public SceneObserver {
  public:
   [[nodiscard]] std::vector<std::string> timeseries_columns() const override {
-    std::vector<std::string> columns = common_timeseries_columns;
-    for (const char* name : {"kinetic_energy_series", "velocity_amplitude", "amplitude_series", "ratio",
-                             "velocity_error"})
-      columns.emplace_back(name);
-    return columns;
+    return with_common_columns(
+        {"kinetic_energy_series", "velocity_amplitude", "amplitude_series", "ratio", "velocity_error"});
   }
 
   [[nodiscard]] std::vector<std::optional<double>> timeseries_row(const Simulation& sim,

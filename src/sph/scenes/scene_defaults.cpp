@@ -4,10 +4,9 @@ namespace sph {
 
 namespace {
 
-/// The paper's fluid and resolution (a = 0.3, r_c = 1, rho0 = 12.78, nu0 = 1, K = 1.625, dt =
-/// 0.02) on a square box: a square lattice of spacing a has the paper's rho0 with
-/// m = rho0 a^2 = 1.1502 (the paper's m = 1 belongs to its hexagonal lattice).
-CaseConfig paper_square_box(SceneType type, double side) {
+/// A square box of side L with a square lattice and no moving walls of the channel's kind,
+/// with the paper's fluid otherwise; m = rho0 a^2 gives the square lattice the density rho0.
+CaseConfig square_box(SceneType type, double side) {
   CaseConfig c;
   c.scene.type = type;
   c.scene.lattice = LatticeType::square;
@@ -37,7 +36,9 @@ CaseConfig scene_defaults(SceneType type) {
       // The paper's fluid in a box of side 9 (30 x 30 particles), U = 0.2 as the Couette V0:
       // nu0 gamma_dot / K = 0.086 (Newtonian by the paper's criterion), Re = 1.8. The kinetic
       // energy decays as exp(-16 pi^2 nu0 t / L^2) = exp(-1.95 t): t = 2 leaves 2% of it.
-      CaseConfig c = paper_square_box(type, 9.0);
+      // The paper's resolution and fluid (a = 0.3, r_c = 1, rho0 = 12.78, nu0 = 1, K = 1.625,
+      // dt = 0.02); m = rho0 a^2 = 1.1502 (the paper's m = 1 belongs to its hexagonal lattice).
+      CaseConfig c = square_box(type, 9.0);
       c.scene.velocity = 0.2;
       c.time.end = 2.0;
       c.output.every = 0.02;
@@ -51,12 +52,8 @@ CaseConfig scene_defaults(SceneType type) {
       // nu0 = 0.01, rho0 = 1, 50 x 50 particles, h = dx with the quintic kernel (r_c = 3 dx),
       // m = rho0 dx^2. The field's c0 = 10 U (K = 100) stops unstable at t < 2 in plain SPH
       // (docs/flows/README.md); c0 = 5 U (K = 25, Ma = 0.2) with dt = 0.25 h / c0 / 4 runs.
-      CaseConfig c;
-      c.scene.type = type;
+      CaseConfig c = square_box(type, 1.0);
       c.scene.velocity = 1.0;
-      c.scene.lattice = LatticeType::square;
-      c.domain.width = 1.0;
-      c.domain.length = 1.0;
       c.domain.spacing = 0.02;
       c.domain.reference_spacing = 0.02;
       c.kernel.cutoff = 0.06;
@@ -64,8 +61,6 @@ CaseConfig scene_defaults(SceneType type) {
       c.fluid.particle_mass = 0.02 * 0.02;
       c.fluid.viscosity = 0.01;
       c.fluid.stiffness = 25.0;
-      c.walls.left_velocity = 0.0;
-      c.walls.right_velocity = 0.0;
       c.time.dt = 2.5e-4;
       c.time.end = 15.0;
       c.neighbors.skin = 0.1;
