@@ -17,6 +17,7 @@
 #include "sph/core/error.hpp"
 #include "sph/io/case_loader.hpp"
 #include "sph/particles/couette_lattice.hpp"
+#include "sph/scenes/scene.hpp"
 #include "sph/simulation/preflight.hpp"
 
 namespace sph_fuzz {
@@ -32,9 +33,10 @@ inline bool run_preflight_input(std::string_view text) {
     sph::validate_case(config, "fuzz.toml");
     const sph::ProblemSize size = sph::preflight(config, "fuzz.toml");
     if (size.particles > max_built_particles) return true;
-    const sph::Particles p = sph::make_couette_lattice(config);
+    // The case's scene (the channel's lattice, the square boxes of Taylor-Green and the cavity).
+    const sph::Particles p = sph::make_scene(config).particles;
     if (static_cast<std::int64_t>(p.n_fluid) != size.fluid || static_cast<std::int64_t>(p.size()) != size.particles)
-      throw std::logic_error("the lattice does not hold the particles the preflight counted");
+      throw std::logic_error("the scene does not hold the particles the preflight counted");
     for (std::size_t i = 0; i < p.size(); ++i)
       if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i])) throw std::logic_error("a lattice position is not finite");
     return true;

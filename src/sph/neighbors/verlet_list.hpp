@@ -7,7 +7,8 @@
 // Ownership and thread-count independence. Particles are sorted by cell, cells numbered row
 // by row (cell_grid.hpp), rows at least r_c + skin high, so a pair joins particles of the same
 // row or of adjacent rows. A pair belongs to the particle of the lower row (row r owns its
-// pairs with row r + 1, periodically), within a row to the lower index. Row r's pairs then
+// pairs with row r + 1, across the seam where y is periodic; within a row also across a
+// periodic x seam), within a row to the lower index. Row r's pairs then
 // touch rows r and r + 1 only, so rows of one parity never share a particle: the pair loops
 // run all even rows in parallel, then all odd rows, each row by one thread in index order.
 // Every particle's sum is therefore accumulated in one fixed order — fixed by the lists, not by
