@@ -290,7 +290,8 @@ const std::vector<CrossCheck>& cross_checks() {
       {{"scene.lattice", "scene.type"},
        [](const CaseConfig& c, const Origins* o) -> std::optional<std::string> {
          if (!square_box(c) || c.scene.lattice == LatticeType::square) return std::nullopt;
-         return fmt::format("{} needs {} = \"square\" (a hexagonal lattice does not tile the square box)",
+         return fmt::format("{} needs scene.lattice = \"square\" (a hexagonal lattice does not tile the square "
+                            "box); got {}",
                             key_text("scene.type", c, o), key_text("scene.lattice", c, o));
        }},
       {{"domain.length", "domain.width"},
