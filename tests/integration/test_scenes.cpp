@@ -2,6 +2,7 @@
 // channel turned by 90 degrees), the Poiseuille scene against its analytic series, the
 // Taylor-Green decay, the cavity against Ghia et al. (1982).
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -106,6 +107,31 @@ TEST(TaylorGreenScene, DecaysAtTheNewtonianRateInTheNewtonianRegime) {
   const double L = c.domain.width;
   const double nu_ratio = rate * L * L / (16.0 * std::numbers::pi * std::numbers::pi * c.fluid.viscosity);
   EXPECT_NEAR(nu_ratio, 1.0, 0.02);
+}
+
+/// The state after `steps` steps of the scene with `threads` OpenMP threads.
+sph::Particles run_with_threads(const sph::CaseConfig& c, int threads, int steps) {
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(threads);
+  sph::Simulation sim(c);
+  for (int s = 0; s < steps; ++s) sim.step();
+  omp_set_num_threads(before);
+  return sim.particles();
+}
+
+TEST(SceneDeterminism, OneAndTwoThreadsGiveTheSameBitsInEveryBox) {
+  // The half lists' row schedule (verlet_list.hpp) with a periodic x seam (Taylor-Green), an
+  // open y with fixed walls (the cavity) and the Poiseuille channel: the state after the steps
+  // is bit-identical for 1 and 2 threads, as in the Couette determinism test.
+  sph::CaseConfig cavity = sph::scene_defaults(sph::SceneType::cavity);
+  cavity.domain.spacing = 0.05;
+  cavity.time.dt = 6.25e-4;
+  for (const sph::CaseConfig& c :
+       {sph::scene_defaults(sph::SceneType::taylor_green), cavity, sph::scene_defaults(sph::SceneType::poiseuille)}) {
+    const sph::Particles one = run_with_threads(c, 1, 60), two = run_with_threads(c, 2, 60);
+    EXPECT_TRUE(one.x == two.x && one.y == two.y && one.vx == two.vx && one.vy == two.vy && one.rho == two.rho)
+        << sph::scene_name(c.scene.type);
+  }
 }
 
 TEST(SceneCheckpoints, OldCheckpointsWithoutASceneAreRefusedClearly) {
