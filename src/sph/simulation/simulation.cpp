@@ -16,6 +16,9 @@ namespace {
 
 using namespace pair_loops;
 
+/// Walls a scene may have (the observers sum per wall in registers, observation.cpp).
+constexpr std::size_t kMaxWalls = 8;
+
 bool boundary_needs_density(const CaseConfig& config) { return config.walls.pressure == WallPressure::summation; }
 
 /// Times the stages of a parallel region. Every thread holds one; thread 0 records. A stage
@@ -53,6 +56,7 @@ Simulation::Simulation(const CaseConfig& config, SceneSetup setup)
       neighbors_(resolution_.cutoff, config.neighbors.skin * resolution_.cutoff, box_,
                  boundary_needs_density(config) ? particles_.size() : particles_.n_fluid, setup.rebuild),
       boundary_density_(boundary_needs_density(config)) {
+  if (walls_.size() > kMaxWalls) throw std::invalid_argument("Simulation: a scene has at most 8 walls");
   for (std::size_t j = particles_.n_fluid; j < particles_.size(); ++j)
     if (particles_.wall[j] < 0 || static_cast<std::size_t>(particles_.wall[j]) >= walls_.size())
       throw std::invalid_argument("Simulation: a boundary particle names no wall of the scene");
@@ -141,10 +145,9 @@ void Simulation::finish_velocity_verlet_in_team() {
 void Simulation::place_walls_in_team(double t) {
   // Each wall's velocity and displacement at t, once; a translating wall's particles are placed
   // from their initial positions by the exact displacement, a fixed wall's stay and carry V.
-  constexpr std::size_t kMaxWalls = 16;
   std::array<Vec2, kMaxWalls> velocity{}, shift{};
   std::array<bool, kMaxWalls> translating{};
-  const std::size_t n_walls = std::min(walls_.size(), kMaxWalls);
+  const std::size_t n_walls = walls_.size();
   for (std::size_t w = 0; w < n_walls; ++w) {
     velocity[w] = walls_[w].velocity(t);
     shift[w] = walls_[w].displacement(t);
