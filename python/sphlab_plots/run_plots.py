@@ -116,6 +116,60 @@ def draw_columns(ax, ts, columns, title, ylabel):
     ax.set_title(title)
 
 
+def draw_decay(ax, ts, summary):
+    """Taylor-Green: the kinetic energy against its Newtonian decay, log scale, with the time at
+    which the vortex's nu0*gamma_dot/K crosses 3e-3."""
+    t = ts.get("t")
+    drawn = False
+    for name, style in (("kinetic_energy", "-"), ("kinetic_energy_series", "--")):
+        xs, ys = common.finite_pairs(t, ts.get(name))
+        pairs = [(x, y) for x, y in zip(xs, ys) if y > 0]
+        if pairs:
+            ax.plot([x for x, _ in pairs], [y for _, y in pairs], style, lw=1,
+                    label="SPH" if name == "kinetic_energy" else "Newtonian exp(−16π²ν₀t/L²)")
+            drawn = True
+    if not drawn:
+        _empty(ax, "no kinetic_energy in timeseries.csv")
+    else:
+        ax.set_yscale("log")
+        cross = common.number(summary.get("ratio_crosses_3e-3_at"))
+        if cross is not None and cross > 0:
+            ax.axvline(cross, color="k", ls=":", lw=1, label="ν₀γ̇/K = 3e-3")
+        ev = summary.get("effective_viscosity") or {}
+        if common.number(ev.get("mean")) is not None:
+            ax.text(0.02, 0.04, f"ν_eff/ν₀ = {ev['mean']:.4g} (decay rate)", transform=ax.transAxes, fontsize=8)
+        ax.set_xlabel("t")
+        ax.set_ylabel("kinetic energy")
+        ax.legend(fontsize=7)
+    ax.set_title("kinetic energy decay")
+
+
+def draw_centrelines(ax, directory):
+    """Cavity: the centreline velocities against Ghia et al. (1982) (centrelines.csv)."""
+    path = os.path.join(directory, "centrelines.csv")
+    rows = common.read_rows(path) if os.path.exists(path) else []
+    if not rows:
+        _empty(ax, "no centrelines.csv (written at the end of the run)")
+        ax.set_title("centrelines")
+        return
+    for line, key, colour, label in (("u_on_x0.5", "u", "tab:blue", "u(x = L/2, y)"),
+                                     ("v_on_y0.5", "v", "tab:red", "v(x, y = L/2)")):
+        sel = [r for r in rows if r.get("line") == line]
+        even = sorted((common.number(r["coordinate"]), common.number(r[key])) for r in sel
+                      if common.number(r.get("ghia")) is None)
+        ghia = sorted((common.number(r["coordinate"]), common.number(r["ghia"])) for r in sel
+                      if common.number(r.get("ghia")) is not None)
+        if even:
+            ax.plot([c for c, _ in even], [v for _, v in even], "-", color=colour, lw=1, label=f"SPH {label}")
+        if ghia:
+            ax.plot([c for c, _ in ghia], [v for _, v in ghia], "o", mfc="none", color=colour, ms=4,
+                    label=f"Ghia et al. {label}")
+    ax.set_xlabel("y/L (u) or x/L (v)")
+    ax.set_ylabel("velocity / U")
+    ax.legend(fontsize=7)
+    ax.set_title("centrelines against Ghia, Ghia & Shin (1982)")
+
+
 def plot_run(directory, out_dir=None, fmt="png", advice=None, pyplot=None):
     """Draws DIR/run.<fmt>; returns [path]."""
     pyplot = pyplot or common.import_pyplot()
@@ -128,10 +182,21 @@ def plot_run(directory, out_dir=None, fmt="png", advice=None, pyplot=None):
     config = common.read_toml(os.path.join(directory, "config.toml"))
     width = common.number(common.get(config, "domain", "width"))
     fig, axes = pyplot.subplots(2, 2, figsize=(11, 8))
-    draw_mu(axes[0][0], ts, summary, advice)
-    draw_profiles(axes[0][1], directory, width)
-    draw_columns(axes[1][0], ts, ["wall_fx", "wall_fy", "left_wall_fx", "left_wall_fy"], "wall forces",
-                 "force on the fluid")
+    scene = summary.get("scene") if isinstance(summary.get("scene"), str) else "couette"
+    if scene == "taylor_green":
+        draw_decay(axes[0][0], ts, summary)
+        draw_columns(axes[0][1], ts, ["velocity_amplitude", "amplitude_series"], "vortex amplitude", "U(t)")
+        draw_columns(axes[1][0], ts, ["velocity_error", "ratio"], "error against the analytic field; ν₀γ̇/K",
+                     "L2 error / U(t); ratio")
+    elif scene == "cavity":
+        draw_centrelines(axes[0][0], directory)
+        draw_columns(axes[0][1], ts, ["kinetic_energy"], "kinetic energy (steady state)", "kinetic energy")
+        draw_columns(axes[1][0], ts, ["lid_fx", "lid_fy"], "force of the lid on the fluid", "force")
+    else:
+        draw_mu(axes[0][0], ts, summary, advice)
+        draw_profiles(axes[0][1], directory, width)
+        draw_columns(axes[1][0], ts, ["wall_fx", "wall_fy", "left_wall_fx", "left_wall_fy"], "wall forces",
+                     "force on the fluid")
     draw_columns(axes[1][1], ts, ["density_deviation"], "density deviation", "max |ρ − ρ₀| / ρ₀")
     title = os.path.basename(os.path.normpath(directory))
     bits = []
