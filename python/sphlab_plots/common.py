@@ -64,11 +64,11 @@ def read_toml(path):
         import tomllib
     except ImportError:
         return {}
-    with open(path, "rb") as handle:
-        try:
+    try:
+        with open(path, "rb") as handle:
             return tomllib.load(handle)
-        except tomllib.TOMLDecodeError:
-            return {}
+    except (OSError, tomllib.TOMLDecodeError):  # it only fills in titles and sizes
+        return {}
 
 
 def get(mapping, *keys, default=None):

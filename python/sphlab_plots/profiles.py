@@ -18,18 +18,15 @@ Exit status: 0 done, 2 bad input (missing file or column, a value that is not a 
 """
 import argparse
 import csv
-import json
 import math
 import os
 import sys
 
+from .common import InputError, import_pyplot, read_json, read_toml  # one reader and one pyplot for the package
+
 EXIT_INPUT_ERROR = 2
 EXIT_NO_MATPLOTLIB = 4
 REQUIRED_COLUMNS = ("t", "x", "v_sph", "v_series")
-
-
-class InputError(Exception):
-    """A problem with the run directory's files; the message names the file."""
 
 
 def parse_cell(text, path, line, column):
@@ -173,41 +170,13 @@ def title_from_summary(summary, config=None):
 def read_summary(run_dir):
     """summary.json's object, or {} if the file is absent. A file that is not JSON is an
     input error (better than a plot without the parameters it claims to show)."""
-    path = os.path.join(run_dir, "summary.json")
-    if not os.path.exists(path):
-        return {}
-    try:
-        with open(path, encoding="utf-8") as handle:
-            summary = json.load(handle)
-    except (OSError, ValueError) as error:
-        raise InputError(f"cannot read {path}: {error}") from None
-    return summary if isinstance(summary, dict) else {}
+    return read_json(os.path.join(run_dir, "summary.json"))
 
 
 def read_config(run_dir):
     """config.toml's table, or {} if the file is absent or this Python has no tomllib (3.11+):
     it only fills in the title."""
-    path = os.path.join(run_dir, "config.toml")
-    try:
-        import tomllib
-    except ImportError:
-        return {}
-    try:
-        with open(path, "rb") as handle:
-            return tomllib.load(handle)
-    except (OSError, ValueError):
-        return {}
-
-
-def import_pyplot():
-    """matplotlib.pyplot with the Agg backend (no display needed), or None if not installed."""
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as pyplot
-    except ImportError:
-        return None
-    return pyplot
+    return read_toml(os.path.join(run_dir, "config.toml"))
 
 
 def plot(pyplot, profiles, times, out, title=None, width=None):

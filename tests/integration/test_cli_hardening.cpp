@@ -2,6 +2,8 @@
 // path, or behaves as docs/reliability.md says (graceful stops, exact extensions).
 #include <gtest/gtest.h>
 
+#include "cli_support.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <functional>
@@ -25,27 +27,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int status;
-  std::string output;  ///< stdout and stderr together
-};
-
-Result sphlab(const std::string& arguments) {
-  const std::string command = std::string(SPHLAB_EXE) + " " + arguments + " 2>&1 < /dev/null";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  char buffer[4096];
-  while (std::size_t n = fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using cli_test::Result;
+using cli_test::slurp;
+using cli_test::sphlab;
 
 std::size_t lines(const fs::path& path) {
   const std::string text = slurp(path);

@@ -2,6 +2,8 @@
 // runtime guard, checkpoints and resume (bit-for-bit), and a run killed with SIGKILL.
 #include <gtest/gtest.h>
 
+#include "cli_support.hpp"
+
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
@@ -23,27 +25,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int status;
-  std::string output;  ///< stdout and stderr together
-};
-
-Result sphlab(const std::string& arguments) {
-  const std::string command = std::string(SPHLAB_EXE) + " " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  char buffer[4096];
-  while (std::size_t n = fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using cli_test::Result;
+using cli_test::slurp;
+using cli_test::sphlab;
 
 class CliRun : public ::testing::Test {
  protected:

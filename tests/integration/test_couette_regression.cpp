@@ -9,6 +9,8 @@
 // loops or the observers, even of the last bit, fails here.
 #include <gtest/gtest.h>
 
+#include "cli_support.hpp"
+
 #include <filesystem>
 #include <ostream>
 #include <fstream>
@@ -44,12 +46,7 @@ std::vector<Case> read_cases() {
   return cases;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using cli_test::slurp;
 
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
@@ -58,12 +55,11 @@ class CouetteRegression : public ::testing::TestWithParam<Case> {};
 TEST_P(CouetteRegression, ReproducesMainBeforeTheScenesBitForBit) {
   const Case& c = GetParam();
   const fs::path dir = fs::path(SPHLAB_BINARY_DIR) / "test-runs" / ("regression-" + c.name);
-  std::string command = std::string(SPHLAB_EXE) + " run -q --no-plot --overwrite -o " + dir.string() +
-                        " --threads " + c.threads;
+  std::string arguments = "run -q --no-plot --overwrite -o " + dir.string() + " --threads " + c.threads;
   std::stringstream words(c.overrides);
-  for (std::string w; words >> w;) command += " --set '" + w + "'";
-  const int status = std::system((command + " > /dev/null 2>&1").c_str());
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << command;
+  for (std::string w; words >> w;) arguments += " --set '" + w + "'";
+  const cli_test::Result r = cli_test::sphlab(arguments);
+  ASSERT_EQ(r.status, 0) << arguments << "\n" << r.output;
   for (const char* file : {"timeseries.csv", "profiles.csv"}) {
     const std::string stored = slurp(data_dir / (c.name + "." + file)), now = slurp(dir / file);
     ASSERT_FALSE(stored.empty());

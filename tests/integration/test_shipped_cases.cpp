@@ -1,6 +1,8 @@
 // Every shipped case file runs (PySPH runs every example for one step in CI): cases/*.toml
 // load, pass the preflights and take one time step through the command line.
 #include <gtest/gtest.h>
+
+#include "cli_support.hpp"
 #include <sys/wait.h>
 
 #include <filesystem>
@@ -20,11 +22,10 @@ TEST(ShippedCases, EachRunsOneStep) {
     ++cases;
     const sph::CaseConfig c = sph::load_case_file(entry.path().string());
     const fs::path dir = fs::path(SPHLAB_BINARY_DIR) / "test-runs" / ("shipped-" + entry.path().stem().string());
-    const std::string command =
-        fmt::format("{} run {} -o {} --overwrite --no-plot -q --threads 1 --set time.end={} > /dev/null 2>&1", SPHLAB_EXE,
-                    entry.path().string(), dir.string(), c.time.dt);
-    const int status = std::system(command.c_str());
-    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << command;
+    const std::string arguments = fmt::format("run {} -o {} --overwrite --no-plot -q --threads 1 --set time.end={}",
+                                              entry.path().string(), dir.string(), c.time.dt);
+    const cli_test::Result r = cli_test::sphlab(arguments);
+    EXPECT_EQ(r.status, 0) << arguments << "\n" << r.output;
     EXPECT_TRUE(fs::exists(dir / "summary.json")) << entry.path();
   }
   EXPECT_GE(cases, 10);
@@ -32,17 +33,9 @@ TEST(ShippedCases, EachRunsOneStep) {
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using cli_test::slurp;
 
-int run(const std::string& arguments) {
-  const int status = std::system(fmt::format("{} {} > /dev/null 2>&1", SPHLAB_EXE, arguments).c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+int run(const std::string& arguments) { return cli_test::sphlab(arguments).status; }
 
 }  // namespace
 

@@ -95,9 +95,8 @@ class CavityObserver final : public SceneObserver {
     const Vec2 V = lid.velocity(f.t), F = f.wall_force.back();
     const double L = sim.config().domain.width;
     const Vec2 centre = interpolate_velocity(sim, 0.5 * L, 0.5 * L);
-    return {f.t, f.kinetic_energy, f.momentum.x, f.momentum.y, f.density_deviation, f.max_speed,
-            F.x * V.x + F.y * V.y,  // only the lid moves: its power is all that goes in
-            F.x, F.y, centre.x, centre.y};
+    // Only the lid moves: its power is all that goes in.
+    return with_common_cells(f, F.x * V.x + F.y * V.y, {F.x, F.y, centre.x, centre.y});
   }
 
   void finish(const Simulation& sim, const fs::path& dir) const override {

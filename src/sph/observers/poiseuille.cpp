@@ -58,19 +58,10 @@ class PoiseuilleObserver final : public SceneObserver {
         v_centre_steady != 0.0 && !bins.empty()
             ? std::optional(std::sqrt(err2 / static_cast<double>(bins.size())) / std::abs(v_centre_steady))
             : std::nullopt;
-    return {t,
-            f.kinetic_energy,
-            f.momentum.x,
-            f.momentum.y,
-            f.density_deviation,
-            f.max_speed,
-            body_power,  // resting walls put in no power: the body force's is the total
-            walls.y,
-            mu_ratio,
-            centre,
-            poiseuille_series_velocity(0.5 * L, t, L, nu, g),
-            profile_error,
-            body_power};
+    // Resting walls put in no power: the body force's is the total.
+    return with_common_cells(f, body_power,
+                             {walls.y, mu_ratio, centre, poiseuille_series_velocity(0.5 * L, t, L, nu, g),
+                              profile_error, body_power});
   }
 
   [[nodiscard]] std::vector<std::string> profile_columns() const override {

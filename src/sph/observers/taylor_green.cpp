@@ -45,18 +45,11 @@ class TaylorGreenObserver final : public SceneObserver {
     }
     // The energy of the mode on a uniform lattice: (sum m) U^2 / 4.
     const double ke_series = total_mass * U * U / 4.0 * decay * decay;
-    return {t,
-            f.kinetic_energy,
-            f.momentum.x,
-            f.momentum.y,
-            f.density_deviation,
-            f.max_speed,
-            0.0,  // no walls, no body force: nothing puts power in
-            ke_series,
-            amplitude,
-            U * decay,
-            c.fluid.viscosity * 2.0 * pi * std::abs(amplitude) / L / c.fluid.stiffness,
-            ref2 > 0.0 ? std::optional(std::sqrt(err2 / ref2)) : std::nullopt};
+    // No walls, no body force: nothing puts power in.
+    return with_common_cells(
+        f, 0.0,
+        {ke_series, amplitude, U * decay, c.fluid.viscosity * 2.0 * pi * std::abs(amplitude) / L / c.fluid.stiffness,
+         ref2 > 0.0 ? std::optional(std::sqrt(err2 / ref2)) : std::nullopt});
   }
 };
 

@@ -108,8 +108,8 @@ class RunWriter {
                                     : CsvWriter::create(dir / "profiles.csv", columns));
   }
 
-  void timeseries_row() {
-    for (const std::optional<double>& value : observer_->timeseries_row(sim_, observe_flow(sim_))) timeseries_.add(value);
+  void timeseries_row(const FlowObservation& flow) {
+    for (const std::optional<double>& value : observer_->timeseries_row(sim_, flow)) timeseries_.add(value);
     timeseries_.end_row();
   }
 
@@ -121,14 +121,13 @@ class RunWriter {
     }
   }
 
-  void snapshot(const std::string& name) {
+  void snapshot(const std::string& name, const FlowObservation& flow) {
     const Particles& p = sim_.particles();
     fs::create_directories(dir_ / "particles");
     std::vector<std::int32_t> kind(p.size());
     for (std::size_t i = 0; i < p.size(); ++i) kind[i] = p.kind_code(i);
     // The local shear rate of the SPH velocity gradient and the paper's number with it, per
     // fluid particle (0 on boundary particles): where the criterion says the flow is elastic.
-    const FlowObservation flow = observe_flow(sim_);
     const CaseConfig& c = sim_.config();
     std::vector<double> shear(p.size(), 0.0), ratio(p.size(), 0.0);
     for (std::size_t i = 0; i < p.n_fluid; ++i) {
@@ -298,9 +297,15 @@ nlohmann::json run_case(const CaseConfig& config, const RunOptions& options, std
     }
   };
   auto write_outputs = [&](std::int64_t step) {
-    if (due(step, rows, last)) writer.timeseries_row();
+    // One observation (a pass over the pairs) serves the row and the snapshot of this step.
+    std::optional<FlowObservation> flow;
+    auto observed = [&]() -> const FlowObservation& {
+      if (!flow) flow = observe_flow(sim);
+      return *flow;
+    };
+    if (due(step, rows, last)) writer.timeseries_row(observed());
     if (due(step, profiles, last)) writer.profile_rows();
-    if (due(step, snapshots, last) || step == 0) writer.snapshot(fmt::format("step_{:09}", step));
+    if (due(step, snapshots, last) || step == 0) writer.snapshot(fmt::format("step_{:09}", step), observed());
     upkeep(step);
     if (due(step, checkpoints, last) && step != first) {
       // Velocity Verlet evaluates its forces with a predicted velocity, which a restore cannot
