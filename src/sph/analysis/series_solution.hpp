@@ -10,7 +10,7 @@ namespace sph {
 /// The y-velocity of one wall: 0 before t = 0, then ramped linearly from 0 to
 /// `final_velocity` over `ramp_time` and constant after (the paper's Fig. 4 cases ramp over
 /// t = 1e4). ramp_time = 0 is the impulsive start of Fig. 3: the full velocity from t = 0 on.
-/// Same convention as sph::WallDrive (simulation/wall_drive.hpp) for t >= 0.
+/// The walls of the scenes move by the same ramps (sph::Wall, boundary/wall.hpp) for t >= 0.
 struct WallRamp {
   double final_velocity = 0.0;
   double ramp_time = 0.0;

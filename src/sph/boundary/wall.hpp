@@ -43,9 +43,6 @@ struct Wall {
     return {velocity_x.displacement(t), velocity_y.displacement(t)};
   }
   [[nodiscard]] double distance(double x, double y) const { return signed_wall_distance(plane(), normal.x, normal.y, x, y); }
-  [[nodiscard]] bool moves() const {
-    return velocity_x.final_velocity != 0.0 || velocity_y.final_velocity != 0.0;
-  }
 
   /// The one formula of the wall distance, called by the pair loops (with the per-particle
   /// copies of plane and normal) and by everything else.

@@ -8,10 +8,6 @@
 
 namespace sph {
 
-/// Snapshot code of a particle (VTU field `kind`): 0 fluid, 1 + w boundary particle of wall w
-/// (so the paper's Couette channel keeps 1 = wall at x = 0, 2 = wall at x = L).
-enum class ParticleKind : std::uint8_t { fluid = 0, boundary = 1 };
-
 struct Particles {
   std::size_t n_fluid = 0;  ///< particles [0, n_fluid) are fluid, the rest boundary
   double mass = 1.0;
@@ -27,10 +23,8 @@ struct Particles {
 
   [[nodiscard]] std::size_t size() const { return x.size(); }
   [[nodiscard]] std::size_t n_boundary() const { return size() - n_fluid; }
-  [[nodiscard]] ParticleKind kind(std::size_t i) const {
-    return i < n_fluid ? ParticleKind::fluid : ParticleKind::boundary;
-  }
-  /// The snapshot code (see ParticleKind).
+  /// Snapshot code of a particle (VTU field `kind`): 0 fluid, 1 + w boundary particle of wall w
+  /// (so the paper's Couette channel keeps 1 = wall at x = 0, 2 = wall at x = L).
   [[nodiscard]] std::int32_t kind_code(std::size_t i) const { return i < n_fluid ? 0 : 1 + wall[i]; }
 
   void resize(std::size_t n) {

@@ -16,8 +16,7 @@ SceneSetup make_cavity_scene(const CaseConfig& c) {
   const Resolution res = resolution_of(c);
   const double L = c.domain.width, a = res.spacing, ramp = c.walls.ramp_time;
   const long n = lattice_count(L, a);
-  // Layers beyond a wall: centres (i + 1/2) a > -r_c, as the Couette walls hold r_c of particles.
-  const long layers = static_cast<long>(std::ceil(res.cutoff / a - 0.5));
+  const long layers = static_cast<long>(wall_layers(res.cutoff, a));
   SceneSetup s;
   s.box = Box::open();
   s.rebuild = RebuildPolicy::max_displacement;

@@ -1,5 +1,7 @@
 #include "sph/simulation/preflight.hpp"
 
+#include "sph/scenes/square_lattice.hpp"
+
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -61,7 +63,7 @@ ParticleCount scene_particle_count(const CaseConfig& config) {
   // first so that a huge side saturates instead of overflowing.
   const double a = config.domain.spacing, n = std::round(config.domain.width / a);
   const double cutoff = config.kernel.cutoff * a / config.domain.reference_spacing;
-  const double layers = config.scene.type == SceneType::cavity ? std::ceil(cutoff / a - 0.5) : 0.0;
+  const double layers = config.scene.type == SceneType::cavity ? wall_layers(cutoff, a) : 0.0;
   const double fluid = n * n, all = (n + 2.0 * layers) * (n + 2.0 * layers);
   return {to_int64(fluid), to_int64(all - fluid)};
 }
