@@ -17,7 +17,7 @@ std::string error_line(const std::string& what) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"sphlab: traditional SPH laboratory (Zhou, Ge & Li 2013 plane Couette flow)"};
+  CLI::App app{"sphlab: traditional SPH laboratory (Zhou, Ge & Li 2013 plane Couette flow, and Poiseuille, Taylor-Green, cavity)"};
   app.set_version_flag("--version", fmt::format("sphlab {} ({})", sph::version_string, sph::git_revision));
   app.require_subcommand(1);
 
