@@ -109,7 +109,16 @@ TEST(CaseKeys, TableHoldsExactlyTheDocumentedKeys) {
                                           "output.checkpoint_every",
                                           "neighbors.skin",
                                           "guard.max_density_deviation",
-                                          "analysis.average_from"};
+                                          "analysis.average_from",
+                                          "density.method",
+                                          "corrections.kernel_gradient",
+                                          "corrections.shifting",
+                                          "corrections.shifting_coefficient",
+                                          "corrections.transport_velocity",
+                                          "corrections.background_pressure",
+                                          "corrections.xsph",
+                                          "corrections.remesh_every",
+                                          "corrections.delta"};
   EXPECT_EQ(case_key_names(), expected);
 }
 

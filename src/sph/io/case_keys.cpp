@@ -51,6 +51,15 @@ constexpr std::array scene_words{
     EnumWord<SceneType>{SceneType::taylor_green, "taylor_green"},
     EnumWord<SceneType>{SceneType::cavity, "cavity"},
 };
+constexpr std::array density_method_words{
+    EnumWord<DensityMethod>{DensityMethod::summation, "summation"},
+    EnumWord<DensityMethod>{DensityMethod::continuity, "continuity"},
+};
+constexpr std::array shifting_words{
+    EnumWord<ShiftingType>{ShiftingType::none, "none"},
+    EnumWord<ShiftingType>{ShiftingType::lind, "lind"},
+    EnumWord<ShiftingType>{ShiftingType::sun, "sun"},
+};
 constexpr std::array lattice_type_words{
     EnumWord<LatticeType>{LatticeType::hexagonal, "hexagonal"},
     EnumWord<LatticeType>{LatticeType::square, "square"},
@@ -64,6 +73,8 @@ constexpr const auto& words_for(std::type_identity<WallPressure>) { return wall_
 constexpr const auto& words_for(std::type_identity<LatticePlacement>) { return lattice_words; }
 constexpr const auto& words_for(std::type_identity<SceneType>) { return scene_words; }
 constexpr const auto& words_for(std::type_identity<LatticeType>) { return lattice_type_words; }
+constexpr const auto& words_for(std::type_identity<DensityMethod>) { return density_method_words; }
+constexpr const auto& words_for(std::type_identity<ShiftingType>) { return shifting_words; }
 
 template <class E>
 std::string_view word_of(E value) {
@@ -128,6 +139,18 @@ CaseKey integer_key(const char* name, Ref ref, std::string description) {
           .choices = {},
           .get = [ref](const CaseConfig& c) { return KeyValue{ref(c)}; },
           .set = [ref](CaseConfig& c, const KeyValue& v) { ref(c) = std::get<std::uint64_t>(v); }};
+}
+
+template <class Ref>
+CaseKey boolean_key(const char* name, Ref ref, std::string description) {
+  return {.name = name,
+          .type = KeyType::boolean,
+          .unit = "",
+          .description = std::move(description),
+          .bounds = {},
+          .choices = {},
+          .get = [ref](const CaseConfig& c) { return KeyValue{static_cast<bool>(ref(c))}; },
+          .set = [ref](CaseConfig& c, const KeyValue& v) { ref(c) = std::get<bool>(v); }};
 }
 
 template <class Ref>
@@ -229,6 +252,31 @@ std::vector<CaseKey> make_case_keys() {
                  "stop the run as unstable if max |rho - rho0|/rho0 exceeds this"),
       number_key(SPH_KEY(analysis.average_from), "time", finite,
                  "start of the averaging window; negative = detect the steady state (MSER)"),
+      // ---- the corrections of traditional SPH (docs/corrections/README.md), all off by default ----
+      word_key(SPH_KEY(density.method),
+               "density from the summation of eq. (4) (the paper) or integrated from the continuity equation "
+               "(with corrections.delta)"),
+      boolean_key(SPH_KEY(corrections.kernel_gradient),
+                  "Bonet & Lok 1999 kernel gradient correction: the renormalisation matrix of each particle applied "
+                  "to grad W in the pressure term"),
+      word_key(SPH_KEY(corrections.shifting),
+               "particle shifting: none, Lind et al. 2012 (D = A h^2 per step), Sun et al. 2017 delta+ "
+               "(D = A CFL Ma (2h)^2)"),
+      number_key(SPH_KEY(corrections.shifting_coefficient), "", non_negative,
+                 "A of corrections.shifting; 0 = the published value (lind 0.5, sun 1)"),
+      boolean_key(SPH_KEY(corrections.transport_velocity),
+                  "Adami, Hu & Adams 2013 transport-velocity formulation (background pressure, advection velocity, "
+                  "extra stress)"),
+      number_key(SPH_KEY(corrections.background_pressure), "mass/time^2", non_negative,
+                 "p_b of the transport velocity; 0 = K rho0 (the pressure P = K rho holds at rest)"),
+      number_key(SPH_KEY(corrections.xsph), "", unit_interval,
+                 "epsilon of XSPH velocity smoothing (Monaghan 1989); 0 = off"),
+      integer_key(SPH_KEY(corrections.remesh_every),
+                  "steps between remeshings onto the initial lattice with M4' interpolation (Chaniotis et al. "
+                  "2002); 0 = off"),
+      number_key(SPH_KEY(corrections.delta), "", unit_interval,
+                 "delta of the delta-SPH density diffusion (Molteni & Colagrossi 2009); needs density.method = "
+                 "\"continuity\"; 0 = none"),
   };
 }
 
@@ -271,6 +319,7 @@ std::string_view type_name(KeyType type) {
     case KeyType::number: return "number";
     case KeyType::integer: return "integer";
     case KeyType::vector2: return "[number, number]";
+    case KeyType::boolean: return "boolean";
     case KeyType::word: return "word";
   }
   return "?";
@@ -288,6 +337,8 @@ std::string_view to_string(WallPressure value) { return word_of(value); }
 std::string_view to_string(LatticePlacement value) { return word_of(value); }
 std::string_view to_string(SceneType value) { return word_of(value); }
 std::string_view to_string(LatticeType value) { return word_of(value); }
+std::string_view to_string(DensityMethod value) { return word_of(value); }
+std::string_view to_string(ShiftingType value) { return word_of(value); }
 
 std::optional<KernelType> parse_kernel_type(std::string_view w) { return value_of<KernelType>(w); }
 std::optional<EosType> parse_eos_type(std::string_view w) { return value_of<EosType>(w); }
@@ -342,6 +393,7 @@ std::string allowed_values(const CaseKey& key) {
     case KeyType::number: return bounds_phrase(key.bounds);
     case KeyType::integer: return "an integer >= 0";
     case KeyType::vector2: return "an array of two finite numbers";
+    case KeyType::boolean: return "true or false";
     case KeyType::word: return "one of " + quoted_list(key.choices);
   }
   return "?";
@@ -362,6 +414,8 @@ std::optional<std::string> check_value(const CaseKey& key, const KeyValue& value
     case KeyType::vector2:
       for (double component : std::get<std::array<double, 2>>(value))
         if (!within(key.bounds, component)) return problem();
+      break;
+    case KeyType::boolean:
       break;
     case KeyType::word: {
       const std::string& word = std::get<std::string>(value);
@@ -385,6 +439,7 @@ std::string toml_value_text(const KeyValue& value) {
   struct Visitor {
     std::string operator()(double x) const { return toml_number_text(x); }
     std::string operator()(std::uint64_t n) const { return fmt::format("{}", n); }
+    std::string operator()(bool b) const { return b ? "true" : "false"; }
     std::string operator()(const std::array<double, 2>& v) const {
       return fmt::format("[{}, {}]", toml_number_text(v[0]), toml_number_text(v[1]));
     }

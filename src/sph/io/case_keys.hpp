@@ -27,6 +27,8 @@ std::string_view to_string(WallPressure value);
 std::string_view to_string(LatticePlacement value);
 std::string_view to_string(SceneType value);
 std::string_view to_string(LatticeType value);
+std::string_view to_string(DensityMethod value);
+std::string_view to_string(ShiftingType value);
 
 /// The enum value a case-file word names, or nothing if the word is not one of its words.
 std::optional<KernelType> parse_kernel_type(std::string_view word);
@@ -44,10 +46,11 @@ enum class KeyType {
   integer,  ///< a non-negative integer
   vector2,  ///< an array of two numbers
   word,     ///< a string from a fixed list of choices
+  boolean,  ///< true or false
 };
 
 /// What a key holds, one alternative per KeyType (in that order).
-using KeyValue = std::variant<double, std::uint64_t, std::array<double, 2>, std::string>;
+using KeyValue = std::variant<double, std::uint64_t, std::array<double, 2>, std::string, bool>;
 
 /// The allowed interval of a number key (and of each component of a vector2 key). NaN is
 /// never allowed; an infinity only where `infinity_allowed` (and then only +inf).

@@ -154,6 +154,10 @@ std::optional<KeyValue> convert(const CaseKey& key, const toml::node& node, std:
       }
       error = "must be an array of two numbers [x, y]";
       break;
+    case KeyType::boolean:
+      if (const auto* b = node.as_boolean()) return KeyValue{b->get()};
+      error = "must be true or false";
+      break;
     case KeyType::word:
       if (const auto* s = node.as_string()) return KeyValue{s->get()};
       error = fmt::format("must be a string, {}", allowed_values(key));
@@ -330,6 +334,49 @@ const std::vector<CrossCheck>& cross_checks() {
            return fmt::format("{} is force-free: {} must be [0, 0]", key_text("scene.type", c, o),
                               key_text("fluid.body_force", c, o));
          return std::nullopt;
+       }},
+      // ---- the corrections (docs/corrections/README.md) ----
+      {{"corrections.delta", "density.method"},
+       [](const CaseConfig& c, const Origins* o) -> std::optional<std::string> {
+         // delta-SPH diffuses the density of the continuity equation; a summation density has none to diffuse.
+         if (c.corrections.delta == 0.0 || c.density.method == DensityMethod::continuity) return std::nullopt;
+         return fmt::format("{} needs density.method = \"continuity\"; got {}", key_text("corrections.delta", c, o),
+                            key_text("density.method", c, o));
+       }},
+      {{"density.method", "walls.pressure"},
+       [](const CaseConfig& c, const Origins* o) -> std::optional<std::string> {
+         // Boundary particles take the fluid particle's density (neumann); an own density of theirs would
+         // need a continuity equation of the walls, which the model does not define.
+         if (c.density.method == DensityMethod::summation || c.walls.pressure == WallPressure::neumann)
+           return std::nullopt;
+         return fmt::format("{} needs walls.pressure = \"neumann\"; got {}", key_text("density.method", c, o),
+                            key_text("walls.pressure", c, o));
+       }},
+      {{"time.integrator", "corrections.shifting"},
+       [](const CaseConfig& c, const Origins* o) -> std::optional<std::string> {
+         // The corrections that move particles or integrate a density are written for the one-stage
+         // integrators: velocity Verlet's predicted velocity would need them twice per step.
+         const CorrectionsConfig& k = c.corrections;
+         const bool moves = k.shifting != ShiftingType::none || k.transport_velocity || k.xsph != 0.0 ||
+                            c.density.method == DensityMethod::continuity;
+         if (!moves || c.time.integrator != IntegratorType::velocity_verlet) return std::nullopt;
+         return fmt::format(
+             "{}: particle shifting, the transport velocity, XSPH and the continuity density need time.integrator = "
+             "\"euler\" or \"symplectic_euler\"",
+             key_text("time.integrator", c, o));
+       }},
+      {{"corrections.shifting_coefficient", "corrections.shifting"},
+       [](const CaseConfig& c, const Origins* o) -> std::optional<std::string> {
+         if (c.corrections.shifting_coefficient == 0.0 || c.corrections.shifting != ShiftingType::none)
+           return std::nullopt;
+         return fmt::format("{} has no effect with {}: set corrections.shifting = \"lind\" or \"sun\"",
+                            key_text("corrections.shifting_coefficient", c, o), key_text("corrections.shifting", c, o));
+       }},
+      {{"corrections.background_pressure", "corrections.transport_velocity"},
+       [](const CaseConfig& c, const Origins* o) -> std::optional<std::string> {
+         if (c.corrections.background_pressure == 0.0 || c.corrections.transport_velocity) return std::nullopt;
+         return fmt::format("{} has no effect without corrections.transport_velocity = true",
+                            key_text("corrections.background_pressure", c, o));
        }},
       {{"scene.velocity", "scene.type"},
        [](const CaseConfig& c, const Origins* o) -> std::optional<std::string> {

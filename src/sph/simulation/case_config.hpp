@@ -29,6 +29,12 @@ enum class LatticePlacement { paper, centred };
 enum class SceneType { couette, poiseuille, taylor_green, cavity };
 /// The initial lattice: the paper's hexagonal one, or square (Taylor-Green, cavity).
 enum class LatticeType { hexagonal, square };
+/// How density is obtained: the paper's summation (eq. 4), or integrated in time from the
+/// continuity equation (with delta-SPH diffusion, corrections.delta).
+enum class DensityMethod { summation, continuity };
+/// Particle shifting (physics/corrections.hpp): none (the paper), Lind et al. 2012 (D = A h^2),
+/// Sun et al. 2017's delta+ (D = A CFL Ma (2h)^2).
+enum class ShiftingType { none, lind, sun };
 
 struct SceneConfig {
   SceneType type = SceneType::couette;
@@ -96,6 +102,28 @@ struct GuardConfig {
   double max_density_deviation = 0.5;  ///< stop if max |rho - rho0|/rho0 exceeds this
 };
 
+struct DensityConfig {
+  DensityMethod method = DensityMethod::summation;
+};
+
+/// The corrections of traditional SPH (docs/corrections/README.md), all off by default so that
+/// every result of the paper's model is unchanged bit for bit.
+struct CorrectionsConfig {
+  bool kernel_gradient = false;       ///< Bonet & Lok 1999 renormalised grad W in the pressure term
+  ShiftingType shifting = ShiftingType::none;
+  double shifting_coefficient = 0.0;  ///< A; 0 = the published value (lind 0.5, sun 1)
+  bool transport_velocity = false;    ///< Adami, Hu & Adams 2013
+  double background_pressure = 0.0;   ///< p_b of the transport velocity; 0 = K rho0   [mass/time^2]
+  double xsph = 0.0;                  ///< epsilon of XSPH (Monaghan 1989); 0 = off
+  std::uint64_t remesh_every = 0;     ///< steps between remeshings (Chaniotis et al. 2002); 0 = off
+  double delta = 0.0;                 ///< delta of delta-SPH diffusion (density.method = continuity)
+
+  [[nodiscard]] bool any() const {
+    return kernel_gradient || shifting != ShiftingType::none || transport_velocity || xsph != 0.0 ||
+           remesh_every != 0 || delta != 0.0;
+  }
+};
+
 struct AnalysisConfig {
   /// start of the averaging window; a negative value means "detect steady state" (MSER)
   double average_from = -1.0;
@@ -113,6 +141,8 @@ struct CaseConfig {
   NeighborsConfig neighbors;
   GuardConfig guard;
   AnalysisConfig analysis;
+  DensityConfig density;
+  CorrectionsConfig corrections;
 };
 
 }  // namespace sph

@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 #include "sph/analysis/advice.hpp"
@@ -54,8 +55,9 @@ FlowObservation observe_flow(const Simulation& sim) {
   o.particle_wall_force.assign(p.n_fluid * n_walls, Vec2{});
   o.shear_rate.assign(p.n_fluid, 0.0);
   std::vector<GradientSums> sums(p.n_fluid);
-  std::visit(
-      [&](const auto& kernel) {
+  // Corrected: the corrections' pair forces (kernel gradient, transport stress) are part of what a
+  // wall exerts. A separate instantiation, so that the paper's loop stays the one below exactly.
+  auto pass = [&]<bool corrected>(std::bool_constant<corrected>, const auto& kernel) {
         const auto terms = make_pair_terms(sim, kernel);
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < p.n_fluid; ++i) {
@@ -63,7 +65,9 @@ FlowObservation observe_flow(const Simulation& sim) {
           std::array<Vec2, kMaxWalls> from_wall{};  // in registers, as the sums below
           terms.for_each_pair(p, i, sim.neighbors().neighbors_of(i), [&](std::size_t j, const PairGeometry& g) {
             const PairAcceleration a = terms.interact(p, i, j, g);
-            const Vec2 total = a.pressure + a.viscous;
+            Vec2 total = a.pressure + a.viscous;
+            if constexpr (corrected)
+              if (j >= p.n_fluid) total += sim.correction_wall_acceleration(i, j, g.dx, g.dy, g.F);
             if (j >= p.n_fluid) from_wall[static_cast<std::size_t>(p.wall[j])] += unfused(p.mass * total);
             const double wx = g.F * g.dx, wy = g.F * g.dy;  // grad_i W_ij
             s.sxx += p.mass * a.v_ij.x * wx;
@@ -74,6 +78,11 @@ FlowObservation observe_flow(const Simulation& sim) {
           sums[i] = s;
           for (std::size_t w = 0; w < n_walls; ++w) o.particle_wall_force[i * n_walls + w] = from_wall[w];
         }
+  };
+  std::visit(
+      [&](const auto& kernel) {
+        if (sim.corrects_forces()) pass(std::true_type{}, kernel);
+        else pass(std::false_type{}, kernel);
       },
       sim.kernel());
 

@@ -1,5 +1,7 @@
 #include "sph/simulation/run_case.hpp"
 
+#include "sph/simulation/corrections_report.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -99,8 +101,9 @@ class RunWriter {
  public:
   RunWriter(const Simulation& sim, const fs::path& dir, std::optional<double> resume_time)
       : sim_(sim), dir_(dir), observer_(make_scene_observer(sim)),
-        timeseries_(resume_time ? CsvWriter::resume(dir / "timeseries.csv", observer_->timeseries_columns(), resume_time)
-                                : CsvWriter::create(dir / "timeseries.csv", observer_->timeseries_columns())),
+        corrected_(uses_corrections(sim.config())),
+        timeseries_(resume_time ? CsvWriter::resume(dir / "timeseries.csv", columns(), resume_time)
+                                : CsvWriter::create(dir / "timeseries.csv", columns())),
         snapshots_(resume_time ? PvdCollection::resume(dir / "particles.pvd", resume_time)
                                : PvdCollection(dir / "particles.pvd")) {
     if (const auto columns = observer_->profile_columns(); !columns.empty())
@@ -110,6 +113,7 @@ class RunWriter {
 
   void timeseries_row(const FlowObservation& flow) {
     for (const std::optional<double>& value : observer_->timeseries_row(sim_, flow)) timeseries_.add(value);
+    if (corrected_) timeseries_.add(momentum_residual(sim_, flow));
     timeseries_.end_row();
   }
 
@@ -152,9 +156,17 @@ class RunWriter {
   void finish() { observer_->finish(sim_, dir_); }
 
  private:
+  /// The scene's columns, and the momentum residual when a correction is on.
+  [[nodiscard]] std::vector<std::string> columns() const {
+    std::vector<std::string> c = observer_->timeseries_columns();
+    if (corrected_) c.emplace_back("momentum_residual");
+    return c;
+  }
+
   const Simulation& sim_;
   fs::path dir_;
   std::unique_ptr<SceneObserver> observer_;
+  bool corrected_;
   CsvWriter timeseries_;
   std::optional<CsvWriter> profiles_;
   PvdCollection snapshots_;
@@ -226,6 +238,7 @@ nlohmann::json run_case(const CaseConfig& config, const RunOptions& options, std
                        omp_get_max_threads());
     log << format_advice(advice);
     log << prediction_block(config, advice);  // README: run prints the same header as advise
+    if (uses_corrections(config)) log << corrections_line(config);
     log.flush();
   }
   check_time_step(config, options.allow_unstable, 0.0);
@@ -361,6 +374,7 @@ nlohmann::json run_case(const CaseConfig& config, const RunOptions& options, std
 
   nlohmann::json summary = summarize_scene(config, read_csv(dir / "timeseries.csv"), dir);
   summary["elastic_fraction"] = elastic_fraction(sim, observe_flow(sim));
+  summary["corrections"] = corrections_summary(sim, read_csv(dir / "timeseries.csv"));
   const std::int64_t steps_now = sim.step_index() - first;
   summary["particles"] = sim.particles().n_fluid;
   summary["boundary_particles"] = sim.particles().n_boundary();

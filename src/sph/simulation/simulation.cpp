@@ -9,6 +9,7 @@
 
 #include "sph/core/error.hpp"
 #include "sph/simulation/pair_terms.hpp"
+#include "sph/simulation/row_schedule.hpp"
 
 namespace sph {
 
@@ -55,7 +56,13 @@ Simulation::Simulation(const CaseConfig& config, SceneSetup setup)
       particles_(std::move(setup.particles)),
       neighbors_(resolution_.cutoff, config.neighbors.skin * resolution_.cutoff, box_,
                  boundary_needs_density(config) ? particles_.size() : particles_.n_fluid, setup.rebuild),
-      boundary_density_(boundary_needs_density(config)) {
+      boundary_density_(boundary_needs_density(config)),
+      continuity_density_(config.density.method == DensityMethod::continuity),
+      correction_sums_(config.corrections.kernel_gradient || config.corrections.shifting != ShiftingType::none ||
+                       config.corrections.xsph != 0.0 || config.corrections.transport_velocity),
+      correction_forces_(config.corrections.kernel_gradient || config.corrections.transport_velocity),
+      moving_corrections_(config.corrections.shifting != ShiftingType::none || config.corrections.xsph != 0.0 ||
+                          config.corrections.transport_velocity || continuity_density_) {
   if (walls_.size() > kMaxWalls) throw std::invalid_argument("Simulation: a scene has at most 8 walls");
   for (std::size_t j = particles_.n_fluid; j < particles_.size(); ++j)
     if (particles_.wall[j] < 0 || static_cast<std::size_t>(particles_.wall[j]) >= walls_.size())
@@ -72,6 +79,7 @@ Simulation::Simulation(const CaseConfig& config, SceneSetup setup)
   wall_ny_.assign(n, 0.0);
   place_walls_in_team(0.0);
   rebuild_now();
+  prepare_corrections();  // the initial lattice, the fields, and a summation density to start from
   evaluate_state();
 }
 
@@ -130,6 +138,9 @@ void Simulation::integrate_in_team(const TypedBox box) {
       }
       break;
   }
+  // The corrections that move particles or integrate the density (corrections.cpp): the same
+  // static schedule as the loop above, so each thread finishes its own particles.
+  if (moving_corrections_) apply_corrections_in_team();
 }
 
 void Simulation::finish_velocity_verlet_in_team() {
@@ -208,50 +219,20 @@ void Simulation::rebuild_neighbors() {
 }
 
 // ---- density, pressure, forces ---------------------------------------------------------------
-// Rows of one parity never share a pair (verlet_list.hpp), so each phase runs its rows in
-// parallel; phase 0 also initialises the sums of its rows and of the row after each (which only
-// it touches in that phase), phase 1 finishes both (all their contributions are then in).
+// Every pair pass runs on the two-phase schedule of row_schedule.hpp.
 
 namespace {
 
-/// The two-phase schedule of both pair passes, called inside a parallel region: init_row(r)
-/// starts row r's sums, do_row(r) adds the pairs row r owns (to its rows and the next), and
-/// finish_row(r) derives what needs row r's complete sums. A single row runs on one thread.
-template <class Init, class Do, class Finish>
-void for_rows_by_parity(std::size_t n_rows, Init&& init_row, Do&& do_row, Finish&& finish_row) {
-  if (n_rows == 1) {
-#pragma omp single
-    {
-      init_row(0);
-      do_row(0);
-      finish_row(0);
-    }
-    return;
-  }
-  const std::size_t half = n_rows / 2;
-#pragma omp for schedule(static)
-  for (std::size_t q = 0; q < half; ++q) {
-    init_row(2 * q);
-    init_row(2 * q + 1);
-    do_row(2 * q);
-  }
-#pragma omp for schedule(static)
-  for (std::size_t q = 0; q < half; ++q) {
-    do_row(2 * q + 1);
-    finish_row(2 * q + 1);
-    finish_row((2 * q + 2) % n_rows);
-  }
-}
-
-/// rho_i = m sum_j W_ij (eq. 4) from the sums, P (eq. 6), and the P/rho^2 and 1/rho the force
-/// loops gather, for particles [first, last).
-template <EosType type>
+/// rho_i = m sum_j W_ij (eq. 4) from the sums (summed; else rho is the state's, the continuity
+/// equation's), P (eq. 6), and the P/rho^2 and 1/rho the force loops gather, for particles
+/// [first, last).
+template <EosType type, bool summed>
 void derive_range(const EquationOfState eos, const double m, double* __restrict rho, double* __restrict p,
                   double* __restrict p_over_rho2, double* __restrict inv_rho, const std::size_t first,
                   const std::size_t last) {
 #pragma omp simd
   for (std::size_t i = first; i < last; ++i) {
-    const double r = summation_density(m, rho[i]);
+    const double r = summed ? summation_density(m, rho[i]) : rho[i];
     const double P = type == EosType::linear ? linear_eos(r, eos.K) : tait_eos(r, eos.rho0, eos.K, eos.gamma);
     rho[i] = r;
     p[i] = P;
@@ -265,13 +246,19 @@ void derive_range(const EquationOfState eos, const double m, double* __restrict 
 void Simulation::derive_row(std::size_t r) {
   Particles& p = particles_;
   const VerletList::Row& row = neighbors_.row(r);
+  const bool summed = !continuity_density_;
   auto derive = [&](std::size_t first, std::size_t last) {
     double* rho = p.rho.data();
     double* pressure = p.p.data();
-    if (eos_.type == EosType::linear)
-      derive_range<EosType::linear>(eos_, p.mass, rho, pressure, p_over_rho2_.data(), inv_rho_.data(), first, last);
-    else
-      derive_range<EosType::tait>(eos_, p.mass, rho, pressure, p_over_rho2_.data(), inv_rho_.data(), first, last);
+    double* pr = p_over_rho2_.data();
+    double* ir = inv_rho_.data();
+    if (eos_.type == EosType::linear) {
+      if (summed) derive_range<EosType::linear, true>(eos_, p.mass, rho, pressure, pr, ir, first, last);
+      else derive_range<EosType::linear, false>(eos_, p.mass, rho, pressure, pr, ir, first, last);
+    } else {
+      if (summed) derive_range<EosType::tait, true>(eos_, p.mass, rho, pressure, pr, ir, first, last);
+      else derive_range<EosType::tait, false>(eos_, p.mass, rho, pressure, pr, ir, first, last);
+    }
   };
   derive(row.fluid_begin, row.fluid_end);
   if (boundary_density_) derive(row.boundary_begin, row.boundary_end);
@@ -374,9 +361,12 @@ void Simulation::evaluate_state_in_team() {
   std::visit(
       [&](const auto& kernel, const auto box) {
         stages.start(Stage::density);
-        density_in_team(kernel, box);
+        if (continuity_density_) continuity_in_team();
+        else density_in_team(kernel, box);
+        if (correction_sums_) correction_sums_in_team();
         stages.start(Stage::forces);
         forces_in_team(box);
+        if (correction_forces_) correction_forces_in_team();
       },
       kernel_, typed_box_);
   stages.stop();
@@ -401,7 +391,13 @@ void Simulation::compute_density() {
   {
     TeamStages stages(timers_);
     stages.start(Stage::density);
-    std::visit([&](const auto& kernel, const auto box) { density_in_team(kernel, box); }, kernel_, typed_box_);
+    std::visit(
+        [&](const auto& kernel, const auto box) {
+          if (continuity_density_) continuity_in_team();
+          else density_in_team(kernel, box);
+          if (correction_sums_) correction_sums_in_team();
+        },
+        kernel_, typed_box_);
     stages.stop();
   }
 }
@@ -412,6 +408,7 @@ void Simulation::compute_forces() {
     TeamStages stages(timers_);
     stages.start(Stage::forces);
     std::visit([&](const auto box) { forces_in_team(box); }, typed_box_);
+    if (correction_forces_) correction_forces_in_team();
     stages.stop();
   }
 }
@@ -458,6 +455,12 @@ void Simulation::step() {
     }
   }
   guard();
+  const std::uint64_t remesh_every = config_.corrections.remesh_every;
+  if (remesh_every != 0 && static_cast<std::uint64_t>(step_index_) % remesh_every == 0) {
+    remesh();
+    rebuild_now();
+    evaluate_state();
+  }
 }
 
 void Simulation::set_fluid_velocity(const std::function<Vec2(double x, double y)>& velocity) {

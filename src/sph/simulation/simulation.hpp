@@ -22,6 +22,7 @@
 #include "sph/neighbors/verlet_list.hpp"
 #include "sph/particles/couette_lattice.hpp"
 #include "sph/particles/particles.hpp"
+#include "sph/physics/corrections.hpp"
 #include "sph/physics/equation_of_state.hpp"
 #include "sph/scenes/scene.hpp"
 #include "sph/simulation/case_config.hpp"
@@ -69,6 +70,28 @@ class Simulation {
   /// initial condition of a benchmark, and evaluates the forces of that state.
   void set_fluid_velocity(const std::function<Vec2(double x, double y)>& velocity);
 
+  /// What the corrections (config().corrections, corrections.cpp) derived at the last
+  /// evaluation, per fluid particle; arrays of a correction that is off stay empty.
+  struct CorrectionFields {
+    std::vector<SymmetricTensor> renormalisation;        ///< B = L^-1 (kernel_gradient)
+    std::vector<double> shift_x, shift_y;                ///< delta r of this step (shifting)
+    std::vector<double> shift_dvx, shift_dvy;            ///< (grad v) . delta r (shifting)
+    std::vector<double> xsph_vx, xsph_vy;                ///< XSPH velocity correction
+    std::vector<double> background_ax, background_ay;    ///< a_b of the transport velocity
+    std::vector<double> drho_dt;                         ///< continuity equation with delta-SPH
+  };
+  [[nodiscard]] const CorrectionFields& correction_fields() const { return fields_; }
+  /// The corrections' parameters as used (0 keys resolved): p_b, shifting D, delta h c0.
+  [[nodiscard]] double background_pressure() const { return background_pressure_; }
+  [[nodiscard]] double shifting_diffusivity() const { return shifting_diffusivity_; }
+  [[nodiscard]] double shifting_coefficient() const;
+  /// The part of the force per mass on fluid particle i from boundary particle j that the
+  /// corrections add to eq. (5) (kernel gradient, transport-velocity stress), for a pair at
+  /// x_ij = (dx, dy) with F_ij: the observers add it to the wall force. Zero without them.
+  [[nodiscard]] Vec2 correction_wall_acceleration(std::size_t i, std::size_t j, double dx, double dy,
+                                                  double F) const;
+  [[nodiscard]] bool corrects_forces() const { return correction_forces_; }
+
   /// Full diagnosis of the state: throws InstabilityError naming the step, the particle, the
   /// quantity and the stability limit most likely broken.
   void check_state() const;
@@ -102,6 +125,13 @@ class Simulation {
   void rebuild_now();    ///< diagnose the state, then rebuild_lists
   void rebuild_lists();  ///< re-sort, rebuild, refresh what depends on the order
   void guard();        ///< the cheap every-step check; the full diagnosis when it trips
+  // The corrections (corrections.cpp); each runs only where its key switches it on.
+  void prepare_corrections();        ///< sizes the fields, records the lattice, resolves parameters
+  void continuity_in_team();         ///< F_ij and d rho/dt (continuity, delta-SPH) instead of eq. (4)
+  void correction_sums_in_team();    ///< after the density: B, shift, XSPH, a_b
+  void correction_forces_in_team();  ///< after the forces: kernel-gradient and transport-stress terms
+  void apply_corrections_in_team();  ///< in the integrator: shift, XSPH, v~, rho
+  void remesh();                     ///< fluid particles back onto their lattice sites (M4')
 
   CaseConfig config_;
   SceneType scene_;
@@ -121,6 +151,16 @@ class Simulation {
   std::vector<double> wall_plane_, wall_nx_, wall_ny_;  ///< boundary j: d_i = plane_j + n_j . x_i (eq. 8)
   std::vector<RowGuard> row_guard_;
   bool boundary_density_ = false;  ///< boundary particles take a summation density
+  bool continuity_density_ = false;  ///< density.method = continuity
+  bool correction_sums_ = false;     ///< a correction needs the pass after the density
+  bool correction_forces_ = false;   ///< a correction adds pair forces
+  bool moving_corrections_ = false;  ///< a correction moves particles or integrates rho
+  CorrectionFields fields_;
+  std::vector<SymmetricTensor> L_sum_;       ///< the renormalisation matrix L being summed
+  std::vector<Vec2> grad_C_sum_;             ///< the shifting's concentration gradient being summed
+  std::vector<VelocityGradient> grad_v_sum_; ///< grad v being summed (shifting)
+  std::vector<double> lattice_x_, lattice_y_;  ///< remeshing: the fluid lattice site of each id
+  double background_pressure_ = 0.0, shifting_diffusivity_ = 0.0, shift_w_spacing_ = 1.0, delta_h_c0_ = 0.0;
   std::int64_t step_index_ = 0;
   double max_density_deviation_ = 0.0;
 };

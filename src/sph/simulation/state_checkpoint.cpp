@@ -14,12 +14,17 @@ std::string physics_fingerprint(const CaseConfig& config) {
   CaseConfig c = config;
   c.time.end = CaseConfig{}.time.end;
   c.output = CaseConfig{}.output;
-  return case_to_toml(c, "fingerprint");
+  std::string text = case_to_toml(c, "fingerprint");
+  // Without corrections the [density] and [corrections] tables (the last ones) are left out, so
+  // that the checkpoints written before those keys existed stay resumable.
+  if (!c.corrections.any() && c.density.method == DensityMethod::summation)
+    if (const auto at = text.find("\n[density]"); at != std::string::npos) text.resize(at + 1);
+  return text;
 }
 
 namespace {
 
-void add_particles(CheckpointWriter& w, const std::string& prefix, const Particles& p) {
+void add_particles(CheckpointWriter& w, const std::string& prefix, const Particles& p, bool with_density) {
   w.add(prefix + "n_fluid", p.n_fluid);
   w.add(prefix + "mass", p.mass);
   w.add(prefix + "x", std::span<const double>(p.x));
@@ -31,10 +36,12 @@ void add_particles(CheckpointWriter& w, const std::string& prefix, const Particl
   w.add(prefix + "wall_distance", std::span<const double>(p.wall_distance));
   w.add(prefix + "wall", std::span<const std::int32_t>(p.wall));
   w.add(prefix + "id", std::span<const std::int32_t>(p.id));
+  // The continuity equation makes the density part of the state (density.method).
+  if (with_density) w.add(prefix + "rho", std::span<const double>(p.rho));
 }
 
 Particles read_particles(const CheckpointReader& r, const std::string& prefix, const std::filesystem::path& path,
-                         std::size_t expected, std::int32_t n_walls) {
+                         std::size_t expected, std::int32_t n_walls, bool with_density) {
   Particles p;
   const std::vector<double> x = r.get_doubles(prefix + "x");
   p.resize(x.size());
@@ -50,6 +57,15 @@ Particles read_particles(const CheckpointReader& r, const std::string& prefix, c
   p.wall = r.get_int32s(prefix + "wall");
   p.id = r.get_int32s(prefix + "id");
   const std::size_t n = x.size();
+  if (with_density) {
+    if (!r.has(prefix + "rho"))
+      throw RuntimeError(fmt::format("checkpoint {} holds no density, which density.method = \"continuity\" needs",
+                                     path.string()));
+    p.rho = r.get_doubles(prefix + "rho");
+    if (p.rho.size() != n)
+      throw RuntimeError(fmt::format("checkpoint {} is inconsistent: its density does not match the case's {} particles",
+                                     path.string(), expected));
+  }
   if (p.y.size() != n || p.vx.size() != n || p.vy.size() != n || p.x0.size() != n || p.y0.size() != n ||
       p.wall_distance.size() != n || p.wall.size() != n || p.id.size() != n || p.n_fluid > n || n != expected)
     throw RuntimeError(fmt::format("checkpoint {} is inconsistent: its arrays do not match the case's {} particles",
@@ -61,8 +77,8 @@ Particles read_particles(const CheckpointReader& r, const std::string& prefix, c
   return p;
 }
 
-bool same_state(const Particles& a, const Particles& b) {
-  return a.x == b.x && a.y == b.y && a.vx == b.vx && a.vy == b.vy && a.id == b.id;
+bool same_state(const Particles& a, const Particles& b, bool with_density) {
+  return a.x == b.x && a.y == b.y && a.vx == b.vx && a.vy == b.vy && a.id == b.id && (!with_density || a.rho == b.rho);
 }
 
 }  // namespace
@@ -72,10 +88,11 @@ void save_checkpoint(const Simulation& sim, const std::filesystem::path& path, c
   w.add("scene", std::string(scene_name(sim.scene())));
   w.add("physics", physics_fingerprint(sim.config()));
   w.add("step", sim.step_index());
-  add_particles(w, "", sim.particles());
+  const bool with_density = sim.config().density.method == DensityMethod::continuity;
+  add_particles(w, "", sim.particles(), with_density);
   if (built != nullptr && built->step <= sim.step_index()) {
     w.add("built.step", built->step);
-    add_particles(w, "built.", built->particles);
+    add_particles(w, "built.", built->particles, with_density);
   }
   w.write(path);
 }
@@ -96,17 +113,18 @@ std::string load_checkpoint(Simulation& sim, const std::filesystem::path& path, 
         "checkpoint {} belongs to a different case: only time.end and output.* may change on --resume", path.string()));
   const std::size_t n = sim.particles().size();
   const auto n_walls = static_cast<std::int32_t>(sim.walls().size());
-  Particles p = read_particles(r, "", path, n, n_walls);
+  const bool with_density = sim.config().density.method == DensityMethod::continuity;
+  Particles p = read_particles(r, "", path, n, n_walls, with_density);
   const std::int64_t step = r.get_int64("step");
   std::string note;
   if (built != nullptr && r.has("built.step")) {
     built->step = r.get_int64("built.step");
-    built->particles = read_particles(r, "built.", path, n, n_walls);
+    built->particles = read_particles(r, "built.", path, n, n_walls, with_density);
     if (built->step >= 0 && built->step <= step) {
       // Rebuild the lists of step M exactly, then take the same steps as the original run.
       sim.restore(built->particles, built->step);
       while (sim.step_index() < step) sim.step();
-      if (same_state(sim.particles(), p)) return note;
+      if (same_state(sim.particles(), p, with_density)) return note;
       note = fmt::format("note: replaying checkpoint {} from its list build at step {} did not reproduce step {}; "
                          "resuming from the saved state (results may differ from an uninterrupted run in the last "
                          "digits)",

@@ -100,6 +100,7 @@ std::string key_value_cell(const CaseConfig& config, const std::string& key) {
   if (const auto* i = std::get_if<std::uint64_t>(&v)) return std::to_string(*i);
   if (const auto* a = std::get_if<std::array<double, 2>>(&v))
     return toml_number_text((*a)[0]) + ";" + toml_number_text((*a)[1]);
+  if (const auto* b = std::get_if<bool>(&v)) return *b ? "true" : "false";
   return std::get<std::string>(v);
 }
 
