@@ -83,6 +83,7 @@ py::object key_value_to_python(const sph::KeyValue& v) {
   if (const auto* d = std::get_if<double>(&v)) return py::float_(*d);
   if (const auto* i = std::get_if<std::uint64_t>(&v)) return py::int_(*i);
   if (const auto* a = std::get_if<std::array<double, 2>>(&v)) return py::make_tuple((*a)[0], (*a)[1]);
+  if (const auto* b = std::get_if<bool>(&v)) return py::bool_(*b);
   return py::str(std::get<std::string>(v));
 }
 

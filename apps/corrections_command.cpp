@@ -1,0 +1,147 @@
+// sphlab corrections [-j JOBS] [--no-run] [--no-bench]: which corrections of traditional SPH
+// remove the elastic effect, and at what cost (issue 14, docs/corrections/README.md). Runs the
+// studies in studies/corrections/ (resumable: finished cases are reused), the bond order of
+// each finished run (`sphlab order`), the cost of each correction timed against the
+// uncorrected step in the same run (interleaved pairs, the median ratio), and draws
+// docs/corrections/corrections.png with its table (python/sphlab_plots/corrections.py), which
+// also writes data/measured_corrections.csv for `sphlab advise`.
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <thread>
+#include <vector>
+
+#include "cli_common.hpp"
+#include "command_registry.hpp"
+#include "sph/io/atomic_file.hpp"
+#include "sph/io/case_loader.hpp"
+#include "sph/simulation/benchmark.hpp"
+#include "sph/simulation/plot.hpp"
+#include "sph/study/study_results.hpp"
+#include "sph/study/study_runner.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CorrectionsArguments {
+  int jobs = 0;
+  std::string runs = "runs", out;
+  bool no_run = false, no_bench = false;
+};
+
+/// The corrections of the study and their case keys (studies/corrections/couette.toml), the
+/// label being the one the plotting package gives that row.
+struct Timed {
+  std::string label;
+  std::vector<std::string> overrides;
+};
+const std::vector<Timed> timed_corrections{
+    {"kernel gradient", {"corrections.kernel_gradient=true"}},
+    {"shifting (Lind)", {"corrections.shifting=lind"}},
+    {"shifting (Sun δ+)", {"corrections.shifting=sun"}},
+    {"transport velocity", {"corrections.transport_velocity=true"}},
+    {"XSPH ε = 0.5", {"corrections.xsph=0.5"}},
+    {"remesh every 10 steps", {"corrections.remesh_every=10"}},
+    {"continuity + δ-SPH δ = 0.1", {"density.method=continuity", "corrections.delta=0.1"}},
+};
+
+/// ns per particle-step of each correction over the uncorrected step: 760 particles, one
+/// thread, the Couette step on its steady profile, the two timed in turn (5 pairs), the
+/// median of the pairs' ratios with their range.
+nlohmann::json time_corrections() {
+  nlohmann::json out;
+  auto bench = [](const std::vector<std::string>& overrides) {
+    sph::BenchmarkOptions o;
+    o.base.neighbors.skin = 0.1;  // the study's
+    o.base.fluid.stiffness = 6.5;
+    for (const std::string& s : overrides) sph::apply_override(o.base, s);
+    o.steps = 400;
+    o.repeats = 3;
+    return sph::run_benchmark(o).ns_per_particle_step;
+  };
+  for (const Timed& t : timed_corrections) {
+    std::vector<double> ratios;
+    for (int pair = 0; pair < 5; ++pair) {
+      const double plain = bench({});
+      ratios.push_back(bench(t.overrides) / plain);
+    }
+    std::vector<double> sorted = ratios;
+    std::sort(sorted.begin(), sorted.end());
+    out[t.label] = {{"ratio", sorted[sorted.size() / 2]}, {"min", sorted.front()}, {"max", sorted.back()},
+                    {"pairs", ratios}, {"particles", 760}, {"threads", 1}};
+    std::cout << fmt::format("  {}: {:.2f} x the uncorrected step ({:.2f}-{:.2f})\n", t.label,
+                             sorted[sorted.size() / 2], sorted.front(), sorted.back());
+  }
+  return out;
+}
+
+int corrections(const CorrectionsArguments& a) {
+  const fs::path source = SPHLAB_SOURCE_DIR;
+  const fs::path out = a.out.empty() ? source / "docs" / "corrections" : fs::path(a.out);
+  const fs::path exe = fs::read_symlink("/proc/self/exe");
+  int failures = 0;
+  for (const char* name : {"couette", "short", "pair"}) {
+    const fs::path file = source / "studies" / "corrections" / (std::string(name) + ".toml");
+    if (!fs::exists(file)) continue;
+    const sph::StudySpec spec = sph::load_study_file(file);
+    const auto cases = sph::expand_study(spec);
+    sph::StudyRunOptions options;
+    options.directory = fs::path(a.runs) / spec.name;
+    options.jobs = a.jobs > 0 ? a.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    options.after_each_case = [&] { sph::write_results(spec, cases, options.directory); };
+    if (!a.no_run) {
+      std::cout << fmt::format("study {} ({}): {} cases in {}\n", spec.name, file.string(), cases.size(),
+                               options.directory.string());
+      const sph::StudyRunReport report = sph::run_study_cases(spec, cases, options, std::cerr);
+      failures += static_cast<int>(report.failed);  // a correction that goes unstable is a result
+      std::cout << fmt::format("  {} run, {} skipped, {} failed, {:.0f} s\n", report.ran, report.skipped, report.failed,
+                               report.wall_seconds);
+    }
+    sph::write_results(spec, cases, options.directory);
+    // psi4/psi6 of each finished run's last state (order.csv), what the table's order column reads.
+    for (const auto& entry : fs::directory_iterator(options.directory))
+      if (entry.is_directory() && fs::exists(entry.path() / "summary.json") && !fs::exists(entry.path() / "order.csv"))
+        sph::run_shell(fmt::format("'{}' order '{}' > /dev/null", exe.string(), entry.path().string()));
+  }
+  if (!a.no_bench) {
+    std::cout << "cost per particle-step against the uncorrected step, timed in turn in this run:\n";
+    const fs::path cost = fs::path(a.runs) / "corrections" / "cost.json";
+    fs::create_directories(cost.parent_path());
+    sph::write_file_atomically(cost, time_corrections().dump(2) + "\n");
+  }
+  std::vector<std::string> args{"corrections", "--runs", a.runs, "--out", out.string(), "--data",
+                                (source / "data").string()};
+  const std::string command = sph::plot_package_command(args);
+  if (command.empty()) {
+    std::cerr << "error: figure not drawn: " << sph::plot_python_problem() << "\n";
+    return 1;
+  }
+  std::cout << command << "\n";
+  const int status = sph::run_shell(command);
+  if (status != 0) std::cerr << fmt::format("error: sphlab_plots corrections failed with exit status {}\n", status);
+  if (failures > 0) std::cout << fmt::format("{} case(s) stopped (see their run.log; shown in the table)\n", failures);
+  return status != 0 ? 1 : 0;
+}
+
+const sphlab_cli::CommandRegistration registration(46, [](CLI::App& app) -> std::function<int()> {
+  auto args = std::make_shared<CorrectionsArguments>();
+  auto* cmd = app.add_subcommand(
+      "corrections",
+      "which corrections of traditional SPH remove the elastic effect: run studies/corrections/*.toml (finished runs "
+      "are reused), time each correction against the uncorrected step, draw docs/corrections/corrections.png with its "
+      "table and write data/measured_corrections.csv for advise (docs/corrections/README.md)");
+  cmd->add_option("-j,--jobs", args->jobs, "cases at once (default one per core)")->check(CLI::Range(1, sphlab_cli::max_jobs));
+  cmd->add_option("--runs", args->runs, "where the study directories go (default runs: runs/corrections, ...)");
+  cmd->add_option("--out", args->out, "where the figure and table go (default the source tree's docs/corrections)");
+  cmd->add_flag("--no-run", args->no_run, "only draw from the runs there are");
+  cmd->add_flag("--no-bench", args->no_bench, "do not time the corrections (the table keeps cost.json's numbers)");
+  return [args] { return corrections(*args); };
+});
+
+}  // namespace
