@@ -11,6 +11,7 @@
 #include "sph/scenes/scene.hpp"
 #include "command_registry.hpp"
 #include "sph/analysis/advice.hpp"
+#include "sph/analysis/correction_advice.hpp"
 #include "sph/analysis/prediction.hpp"
 #include "sph/analysis/prediction_check.hpp"
 #include "sph/core/error.hpp"
@@ -50,6 +51,7 @@ const sphlab_cli::CommandRegistration registration(20, [](CLI::App& app) -> std:
     if (!args->measured.empty() && !std::filesystem::exists(path))
       throw sph::InputError(fmt::format("error: --measured {}: no such file", args->measured));
     std::cout << sph::prediction_block(config, advice, path);
+    std::cout << sph::corrections_advice(config, advice);
     return 0;
   };
 });
