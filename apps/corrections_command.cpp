@@ -49,6 +49,7 @@ const std::vector<Timed> timed_corrections{
     {"XSPH ε = 0.5", {"corrections.xsph=0.5"}},
     {"remesh every 10 steps", {"corrections.remesh_every=10"}},
     {"continuity + δ-SPH δ = 0.1", {"density.method=continuity", "corrections.delta=0.1"}},
+    {"kernel gradient + remesh every 10 steps", {"corrections.kernel_gradient=true", "corrections.remesh_every=10"}},
 };
 
 /// ns per particle-step of each correction over the uncorrected step: 760 particles, one
@@ -86,7 +87,7 @@ int corrections(const CorrectionsArguments& a) {
   const fs::path out = a.out.empty() ? source / "docs" / "corrections" : fs::path(a.out);
   const fs::path exe = fs::read_symlink("/proc/self/exe");
   int failures = 0;
-  for (const char* name : {"couette", "short", "pair"}) {
+  for (const char* name : {"couette", "short", "pair", "taylor_green", "taylor_green_re100", "cavity"}) {
     const fs::path file = source / "studies" / "corrections" / (std::string(name) + ".toml");
     if (!fs::exists(file)) continue;
     const sph::StudySpec spec = sph::load_study_file(file);

@@ -17,7 +17,7 @@ from . import common
 TABLE_RATIOS = (3.846e-4, 7.692e-4, 1.538e-3, 6.154e-3)
 # The studies (studies/corrections/): the elastic side at the paper's protocol, the Newtonian
 # side at the short protocol (short.toml), the best pair.
-STUDIES = ("corrections", "corrections_short", "corrections_pair")
+STUDIES = ("corrections", "corrections_short", "corrections_pair")  # Couette; the other flows: other_flows()
 SHORT = "corrections_short"
 
 
@@ -120,6 +120,68 @@ def first_measured(records):
     return None, None
 
 
+def last_time(run_dir):
+    """The last t of a run's timeseries.csv (where a stopped run stopped), or NaN."""
+    t = common.read_columns(os.path.join(run_dir, "timeseries.csv")).get("t") or []
+    t = [v for v in t if v is not None]
+    return t[-1] if t else math.nan
+
+
+def flow_rows(runs, study):
+    """{label: [(row, run_dir), ...]} of one of the other flows' studies, in file order."""
+    directory = os.path.join(runs, study)
+    out = {}
+    for row in common.read_rows(os.path.join(directory, "results.csv")):
+        out.setdefault(label(row), []).append((row, os.path.join(directory, row.get("run_dir", ""))))
+    return out
+
+
+def other_flows(runs):
+    """The table of the corrections on Taylor-Green, its Re = 100 benchmark and the cavity."""
+    tg = flow_rows(runs, "corrections_taylor_green")
+    re100 = flow_rows(runs, "corrections_taylor_green_re100")
+    cavity = flow_rows(runs, "corrections_cavity")
+    if not (tg or re100 or cavity):
+        return []
+
+    def tg_cell(entries, stiffness):
+        for row, _ in entries:
+            if abs(num(row, "fluid.stiffness") - stiffness) < 1e-9 or (stiffness == 1.625 and row.get("fluid.stiffness") in (None, "")):
+                if row.get("status") != "finished":
+                    return "stopped" if row.get("status") == "failed" else "not run"
+                return f"{num(row, 'mu_ratio'):.4f} (ratio {num(row, 'ratio'):.2g})"
+        return "not run"
+
+    def re100_cell(entries):
+        for row, run_dir in entries:
+            if row.get("status") == "finished":
+                return f"ran to t = 2: ν_eff/ν₀ = {num(row, 'mu_ratio'):.3f}"
+            if row.get("status") == "failed":
+                return f"stopped at t = {last_time(run_dir):.3g}"
+        return "not run"
+
+    def cavity_cell(entries):
+        for row, run_dir in entries:
+            if row.get("status") == "finished":
+                return f"{num(row, 'ghia_u_rms'):.3f} / {num(row, 'ghia_v_rms'):.3f}"
+            if row.get("status") == "failed":
+                return f"stopped at t = {last_time(run_dir):.3g}"
+        return "not run"
+
+    names = list(dict.fromkeys(list(tg) + list(re100) + list(cavity)))
+    lines = ["", "## The other flows", "",
+             "Taylor–Green (paper units, L = 9, 900 particles, t = 2): ν_eff/ν₀ from the energy decay, on the Newtonian "
+             "side (K = 1.625, U = 0.2) and the elastic side (K = 26, U = 0.0125). The field's Taylor–Green benchmark "
+             "(Re = 100, c₀ = 10 U, 50², cases/taylor_green_re100.toml). The cavity at Re = 100 (30², c₀ = 5 U, t = 8): "
+             "rms differences of the centreline u / v from Ghia et al. (1982), in units of U.", "",
+             "| correction | TG ν_eff/ν₀, Newtonian side | TG ν_eff/ν₀, elastic side | TG Re = 100, c₀ = 10 U | cavity u / v rms |",
+             "| --- | --- | --- | --- | --- |"]
+    for name in names:
+        lines.append(f"| {name} | {tg_cell(tg.get(name, []), 1.625)} | {tg_cell(tg.get(name, []), 26.0)} | "
+                     f"{re100_cell(re100.get(name, []))} | {cavity_cell(cavity.get(name, []))} |")
+    return lines
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(prog="python3 -m sphlab_plots corrections")
     p.add_argument("--runs", default="runs")
@@ -211,6 +273,7 @@ def main(argv=None):
         c = cost.get(name, {}) if isinstance(cost, dict) else {}
         cells.append(f"{c['ratio']:.2f} ({c['min']:.2f}–{c['max']:.2f})" if c else "-")
         lines.append("| " + " | ".join(cells) + " |")
+    lines += other_flows(a.runs)
     with open(os.path.join(a.out, "tables.md"), "w", encoding="utf-8") as handle:
         handle.write("\n".join(lines) + "\n")
 
