@@ -2,8 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <string_view>
+#include <vector>
+
 #include "sph/core/error.hpp"
 #include "sph/core/version.hpp"
+#include "sph/io/case_keys.hpp"
 #include "sph/io/case_loader.hpp"
 #include "sph/io/checkpoint_file.hpp"
 #include "sph/scenes/scene.hpp"
@@ -14,11 +19,27 @@ std::string physics_fingerprint(const CaseConfig& config) {
   CaseConfig c = config;
   c.time.end = CaseConfig{}.time.end;
   c.output = CaseConfig{}.output;
-  std::string text = case_to_toml(c, "fingerprint");
-  // Without corrections the [density] and [corrections] tables (the last ones) are left out, so
-  // that the checkpoints written before those keys existed stay resumable.
-  if (!c.corrections.any() && c.density.method == DensityMethod::summation)
-    if (const auto at = text.find("\n[density]"); at != std::string::npos) text.resize(at + 1);
+  // Keys added after checkpoints were first written are left out while they hold their default,
+  // so that those checkpoints stay resumable: the [density] and [corrections] tables together
+  // (whole, as soon as one of their keys is set), kernel.evaluation on its own.
+  static const std::vector<std::string_view> later_tables{"density", "corrections"};
+  static const std::vector<std::string_view> later_keys{"kernel.evaluation"};
+  const CaseConfig defaults;
+  const bool corrected = c.corrections.any() || c.density.method != DensityMethod::summation;
+  std::string text = "# The fully resolved sphlab case: every key, defaults included (docs/config.md).\n";
+  text += fmt::format("[sphlab]\nversion = {}\n", toml_value_text(KeyValue{std::string("fingerprint")}));
+  std::string_view table;
+  for (const CaseKey& key : case_keys()) {
+    const bool later_table = std::find(later_tables.begin(), later_tables.end(), key.table()) != later_tables.end();
+    const bool later_key = std::find(later_keys.begin(), later_keys.end(), key.name) != later_keys.end();
+    if ((later_table && !corrected) || (later_key && toml_value_text(key.get(c)) == toml_value_text(key.get(defaults))))
+      continue;
+    if (key.table() != table) {
+      table = key.table();
+      text += fmt::format("\n[{}]\n", table);
+    }
+    text += fmt::format("{} = {}\n", key.leaf(), toml_value_text(key.get(c)));
+  }
   return text;
 }
 
@@ -108,7 +129,10 @@ std::string load_checkpoint(Simulation& sim, const std::filesystem::path& path, 
   if (r.get_string("scene") != scene_name(sim.scene()))
     throw RuntimeError(fmt::format("checkpoint {} belongs to the scene \"{}\", the case is \"{}\"", path.string(),
                                    r.get_string("scene"), scene_name(sim.scene())));
-  if (r.get_string("physics") != physics_fingerprint(sim.config()))
+  // (An extra blank line at the end: the fingerprint of the first build with [corrections], which
+  // wrote the checkpoints of its uncorrected runs so; the same case.)
+  const std::string physics = r.get_string("physics"), fingerprint = physics_fingerprint(sim.config());
+  if (physics != fingerprint && physics != fingerprint + "\n")
     throw RuntimeError(fmt::format(
         "checkpoint {} belongs to a different case: only time.end and output.* may change on --resume", path.string()));
   const std::size_t n = sim.particles().size();
