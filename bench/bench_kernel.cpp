@@ -36,4 +36,23 @@ void BM_QuinticWAndF(benchmark::State& state) {
 }
 BENCHMARK(BM_QuinticWAndF);
 
+// The same pairs through the table of kernel.evaluation = "table" (kernels/tabulated.hpp):
+// looked up by r^2, no square root, no division; scalar, as the density pass runs it.
+void BM_TabulatedWAndF(benchmark::State& state) {
+  const sph::TabulatedKernel kernel{sph::QuinticKernel(1.0)};
+  const std::vector<double> r2 = distances_squared(1024);
+  std::vector<double> w(r2.size()), f(r2.size());
+  for (auto _ : state) {
+    for (std::size_t k = 0; k < r2.size(); ++k) {
+      const sph::TabulatedKernel::Values v = kernel.of_r2(r2[k]);
+      w[k] = v.w;
+      f[k] = v.f;
+    }
+    benchmark::DoNotOptimize(w.data());
+    benchmark::DoNotOptimize(f.data());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(r2.size()));
+}
+BENCHMARK(BM_TabulatedWAndF);
+
 }  // namespace

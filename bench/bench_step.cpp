@@ -1,7 +1,8 @@
 // The parts of a step at the benchmark's sizes (sph/simulation/benchmark.hpp: the paper's
 // resolution, the channel lengthened): neighbour upkeep (the displacement check every step,
 // a rebuild), the density pass, the force pass and whole steps. Counters: ns per fluid
-// particle (per_particle) and per listed pair (per_entry) for each iteration.
+// particle (per_particle) and per listed pair (per_entry) for each iteration. The *Table
+// variants run with kernel.evaluation = "table" (kernels/tabulated.hpp).
 #include <benchmark/benchmark.h>
 
 #include <memory>
@@ -14,17 +15,20 @@ namespace {
 
 /// One simulation per size, built once and kept (the large ones take seconds to build), on
 /// the steady linear profile like `sphlab bench`.
-sph::Simulation& simulation(std::size_t particles) {
-  static std::vector<std::pair<std::size_t, std::unique_ptr<sph::Simulation>>> cache;
-  for (auto& [n, sim] : cache)
-    if (n == particles) return *sim;
-  const sph::CaseConfig config = sph::benchmark_case(particles);
+sph::Simulation& simulation(std::size_t particles,
+                            sph::KernelEvaluation evaluation = sph::KernelEvaluation::exact) {
+  static std::vector<std::pair<std::pair<std::size_t, sph::KernelEvaluation>, std::unique_ptr<sph::Simulation>>> cache;
+  for (auto& [key, sim] : cache)
+    if (key == std::pair{particles, evaluation}) return *sim;
+  sph::CaseConfig base;
+  base.kernel.evaluation = evaluation;
+  const sph::CaseConfig config = sph::benchmark_case(particles, base);
   auto sim = std::make_unique<sph::Simulation>(config);
   sph::Particles p = sim->particles();
   for (std::size_t i = 0; i < p.n_fluid; ++i) p.vy[i] = config.walls.right_velocity * p.x[i] / config.domain.width;
   sim->restore(std::move(p), 0);
   for (int s = 0; s < 5; ++s) sim->step();
-  cache.emplace_back(particles, std::move(sim));
+  cache.emplace_back(std::pair{particles, evaluation}, std::move(sim));
   return *cache.back().second;
 }
 
@@ -55,6 +59,18 @@ void BM_DensityPass(benchmark::State& state) {
   set_counters(state, sim);
 }
 
+void BM_DensityPassTable(benchmark::State& state) {
+  sph::Simulation& sim = simulation(static_cast<std::size_t>(state.range(0)), sph::KernelEvaluation::table);
+  for (auto _ : state) sim.compute_density();
+  set_counters(state, sim);
+}
+
+void BM_StepTable(benchmark::State& state) {
+  sph::Simulation& sim = simulation(static_cast<std::size_t>(state.range(0)), sph::KernelEvaluation::table);
+  for (auto _ : state) sim.step();
+  set_counters(state, sim);
+}
+
 void BM_ForcePass(benchmark::State& state) {
   sph::Simulation& sim = simulation(static_cast<std::size_t>(state.range(0)));
   for (auto _ : state) sim.compute_forces();
@@ -74,5 +90,7 @@ BENCHMARK(BM_Rebuild)->SPHLAB_SIZES;
 BENCHMARK(BM_DensityPass)->SPHLAB_SIZES;
 BENCHMARK(BM_ForcePass)->SPHLAB_SIZES;
 BENCHMARK(BM_Step)->SPHLAB_SIZES;
+BENCHMARK(BM_DensityPassTable)->SPHLAB_SIZES;
+BENCHMARK(BM_StepTable)->SPHLAB_SIZES;
 
 }  // namespace

@@ -232,21 +232,24 @@ def main() -> None:
                 if lmp:
                     programs.append(("LAMMPS", lambda: time_lammps(lmp, t, data, steps, geo["particles"], peer_vars)))
                 times = {name: [] for name, _ in programs}
+                load_before = os.getloadavg()[0]
                 for k in range(args.pairs):
                     for name, fn in (programs if k % 2 == 0 else programs[::-1]):
                         times[name].append(fn()["ns"])
                 print(f"{geo['particles']} fluid + {geo['boundary_particles']} boundary particles "
                       f"(spacing {geo['spacing']}, H = {geo['length']:.4g}), {t} thread{'s' if t > 1 else ''}"
                       f"{' / ranks' if lmp else ''}, {steps} steps, {args.pairs} rounds "
-                      f"(ns per fluid particle-step, median (min .. max))")
+                      f"(ns per fluid particle-step, median (min .. max)); load average "
+                      f"{load_before:.1f} before, {os.getloadavg()[0]:.1f} after")
                 for name in times:
                     print(f"  {name:9s} {summary(times[name])}")
-                rec = {"particles": geo["particles"], "threads": t, "steps": steps, "ns": times}
-                for other in ("baseline", "LAMMPS"):
-                    if other in times:
-                        ratios = [a / b for a, b in zip(times["sphlab"], times[other])]
-                        rec[f"sphlab/{other}"] = ratios
-                        print(f"  sphlab / {other}: {ratio_summary(ratios)} (median of the rounds' ratios)")
+                rec = {"particles": geo["particles"], "threads": t, "steps": steps, "ns": times,
+                       "load_before": load_before, "load_after": os.getloadavg()[0]}
+                for a_name, b_name in (("sphlab", "baseline"), ("sphlab", "LAMMPS"), ("baseline", "LAMMPS")):
+                    if a_name in times and b_name in times:
+                        ratios = [a / b for a, b in zip(times[a_name], times[b_name])]
+                        rec[f"{a_name}/{b_name}"] = ratios
+                        print(f"  {a_name} / {b_name}: {ratio_summary(ratios)} (median of the rounds' ratios)")
                 sys.stdout.flush()
                 records.append(rec)
     if args.json:

@@ -93,6 +93,7 @@ TEST(CaseKeys, TableHoldsExactlyTheDocumentedKeys) {
                                           "fluid.particle_mass",
                                           "kernel.type",
                                           "kernel.cutoff",
+                                          "kernel.evaluation",
                                           "walls.left_velocity",
                                           "walls.right_velocity",
                                           "walls.ramp_time",

@@ -27,6 +27,10 @@ constexpr std::array kernel_words{
     EnumWord<KernelType>{KernelType::cubic_spline, "cubic_spline"},
     EnumWord<KernelType>{KernelType::wendland_c2, "wendland_c2"},
 };
+constexpr std::array kernel_evaluation_words{
+    EnumWord<KernelEvaluation>{KernelEvaluation::exact, "exact"},
+    EnumWord<KernelEvaluation>{KernelEvaluation::table, "table"},
+};
 constexpr std::array eos_words{
     EnumWord<EosType>{EosType::linear, "linear"},
     EnumWord<EosType>{EosType::tait, "tait"},
@@ -58,6 +62,7 @@ constexpr std::array lattice_type_words{
 
 // Picks an enum's word array by type, for the generic word_key builder below.
 constexpr const auto& words_for(std::type_identity<KernelType>) { return kernel_words; }
+constexpr const auto& words_for(std::type_identity<KernelEvaluation>) { return kernel_evaluation_words; }
 constexpr const auto& words_for(std::type_identity<EosType>) { return eos_words; }
 constexpr const auto& words_for(std::type_identity<IntegratorType>) { return integrator_words; }
 constexpr const auto& words_for(std::type_identity<WallPressure>) { return wall_pressure_words; }
@@ -197,6 +202,9 @@ std::vector<CaseKey> make_case_keys() {
       word_key(SPH_KEY(kernel.type), "smoothing kernel; quintic is Morris 1997 (support 3h)"),
       number_key(SPH_KEY(kernel.cutoff), "length", positive,
                  "r_c, kernel support radius at the reference spacing (h = r_c/3 for quintic)"),
+      word_key(SPH_KEY(kernel.evaluation),
+               "exact: the formula (bit for bit the published runs); table: W and (1/r) dW/dr "
+               "interpolated in r^2, no square root or division, to 1e-5 W(0) and 6e-5 |F(0)| (quintic only)"),
       number_key(SPH_KEY(walls.left_velocity), "length/time", finite,
                  "final y-velocity of the wall at x = 0"),
       number_key(SPH_KEY(walls.right_velocity), "length/time", finite,

@@ -286,6 +286,16 @@ const std::vector<CrossCheck>& cross_checks() {
              "periodic in y; the ratio is {}",
              key_text("domain.length", c, o), key_text("domain.spacing", c, o), columns);
        }},
+      {{"kernel.evaluation", "kernel.type"},
+       [](const CaseConfig& c, const Origins* o) -> std::optional<std::string> {
+         // The table interpolates linearly in r^2: good to 6e-5 for the quintic, whose
+         // (1/r) dW/dr is smooth in r^2, but to ~1e-2 near r = 0 for the other two, whose
+         // (1/r) dW/dr is linear in r there (kernels/tabulated.hpp).
+         if (c.kernel.evaluation == KernelEvaluation::exact || c.kernel.type == KernelType::quintic)
+           return std::nullopt;
+         return fmt::format("{} is only for kernel.type = \"quintic\"; got {}", key_text("kernel.evaluation", c, o),
+                            key_text("kernel.type", c, o));
+       }},
       // ---- the scenes (scenes/*.cpp) ----
       {{"scene.lattice", "scene.type"},
        [](const CaseConfig& c, const Origins* o) -> std::optional<std::string> {

@@ -7,6 +7,7 @@
 
 #include "sph/kernels/cubic_spline.hpp"
 #include "sph/kernels/quintic.hpp"
+#include "sph/kernels/tabulated.hpp"
 #include "sph/kernels/wendland_c2.hpp"
 #include "sph/simulation/case_config.hpp"
 
@@ -21,7 +22,9 @@ concept SmoothingKernel = requires(const K k, double r) {
   { k.support() } -> std::convertible_to<double>;
 };
 
-using AnyKernel = std::variant<QuinticKernel, CubicSplineKernel, WendlandC2Kernel>;
+/// TabulatedKernel is any of the three sampled in r^2 (kernel.evaluation = "table"): one
+/// alternative, not one per kernel, so that the loops are instantiated once more, not thrice.
+using AnyKernel = std::variant<QuinticKernel, CubicSplineKernel, WendlandC2Kernel, TabulatedKernel>;
 
 inline AnyKernel make_kernel(KernelType type, double cutoff) {
   switch (type) {
@@ -30,6 +33,12 @@ inline AnyKernel make_kernel(KernelType type, double cutoff) {
     case KernelType::quintic: break;
   }
   return QuinticKernel(cutoff);
+}
+
+inline AnyKernel make_kernel(KernelType type, double cutoff, KernelEvaluation evaluation) {
+  AnyKernel exact = make_kernel(type, cutoff);
+  if (evaluation == KernelEvaluation::exact) return exact;
+  return std::visit([](const auto& k) -> AnyKernel { return TabulatedKernel(k); }, exact);
 }
 
 }  // namespace sph

@@ -12,6 +12,8 @@
 namespace sph {
 
 enum class KernelType { quintic, cubic_spline, wendland_c2 };
+/// How the pair loops evaluate the kernel: the formula, or a table in r^2 (kernels/tabulated.hpp).
+enum class KernelEvaluation { exact, table };
 enum class EosType { linear, tait };
 enum class IntegratorType { euler, symplectic_euler, velocity_verlet };
 /// How boundary particles get the density/pressure seen by fluid particles.
@@ -57,6 +59,7 @@ struct FluidConfig {
 struct KernelConfig {
   KernelType type = KernelType::quintic;
   double cutoff = 1.0;  ///< r_c, kernel support radius at the reference spacing     [length]
+  KernelEvaluation evaluation = KernelEvaluation::exact;  ///< "table": faster, to ~1e-5 (not bit for bit)
 };
 
 struct WallsConfig {

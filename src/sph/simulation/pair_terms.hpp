@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <type_traits>
 
 #include "sph/boundary/fictitious_velocity.hpp"
 #include "sph/boundary/wall.hpp"
@@ -103,6 +104,37 @@ inline double lane_sum(const double (&v)[kLanes]) {
   return ((v[0] + v[1]) + (v[2] + v[3])) + ((v[4] + v[5]) + (v[6] + v[7]));
 }
 
+/// density_pairs for kernel.evaluation = "table" (kernels/tabulated.hpp): W and F looked up by
+/// r^2, no square root, no division, no polynomial. Scalar on purpose: the lookup is a handful
+/// of instructions and four loads from one 32-byte block, while the vector form needs four
+/// gathers per lane and measured slower (docs/performance.md). The lanes and their fixed sum
+/// tree are kept, so that each sum still has one order set by the list alone (and the
+/// independent lane sums keep the adds from waiting on each other).
+template <class TypedBox>
+[[gnu::always_inline]] inline double density_pairs_tabulated(
+    const TabulatedKernel kernel, const TypedBox box, const double rc2, const double xi, const double yi,
+    const double* __restrict x, const double* __restrict y, double* __restrict w_sum, double* __restrict pair_f,
+    const std::int32_t* __restrict j_of, const std::size_t kb, const std::size_t scatter_end, const std::size_t ke) {
+  double lane[kLanes] = {};
+  for (std::size_t k0 = kb; k0 < ke; k0 += kLanes) {
+    const std::size_t lanes = std::min(kLanes, ke - k0);
+    for (std::size_t l = 0; l < lanes; ++l) {
+      const std::size_t k = k0 + l;
+      const std::int32_t j = j_of[k];
+      const double dx = box.minimum_image_x(xi - x[j]);
+      const double dy = box.minimum_image_y(yi - y[j]);
+      const double r2 = dx * dx + dy * dy;
+      const bool inside = r2 < rc2;
+      const TabulatedKernel::Values v = kernel.of_r2(r2);
+      const double w = inside ? v.w : 0.0;
+      pair_f[k] = inside ? v.f : 0.0;
+      if (k < scatter_end) w_sum[j] += w;
+      lane[l] += w;
+    }
+  }
+  return lane_sum(lane);
+}
+
 /// Sums of eq. (4) for the pairs [kb, ke) of an owner at (xi, yi): returns sum_j W_ij, adds
 /// W_ij to w_sum[j] for the pairs before scatter_end, stores F_ij = (1/r) dW/dr (0 beyond r_c)
 /// for the force pass.
@@ -113,6 +145,8 @@ template <class Kernel, class TypedBox>
                                                    double* __restrict pair_f, const std::int32_t* __restrict j_of,
                                                    const std::size_t kb, const std::size_t scatter_end,
                                                    const std::size_t ke) {
+  if constexpr (std::is_same_v<Kernel, TabulatedKernel>)
+    return density_pairs_tabulated(kernel, box, rc2, xi, yi, x, y, w_sum, pair_f, j_of, kb, scatter_end, ke);
   double lane[kLanes] = {};
   for (std::size_t k0 = kb; k0 < ke; k0 += kLanes) {
 #pragma omp simd

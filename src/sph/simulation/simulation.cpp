@@ -50,7 +50,7 @@ Simulation::Simulation(const CaseConfig& config, SceneSetup setup)
       box_(setup.box),
       typed_box_(setup.box.typed()),
       walls_(std::move(setup.walls)),
-      kernel_(make_kernel(config.kernel.type, resolution_.cutoff)),
+      kernel_(make_kernel(config.kernel.type, resolution_.cutoff, config.kernel.evaluation)),
       eos_{config.fluid.eos, config.fluid.stiffness, config.fluid.density, config.fluid.tait_gamma},
       particles_(std::move(setup.particles)),
       neighbors_(resolution_.cutoff, config.neighbors.skin * resolution_.cutoff, box_,
