@@ -232,18 +232,26 @@ def main() -> None:
                 if lmp:
                     programs.append(("LAMMPS", lambda: time_lammps(lmp, t, data, steps, geo["particles"], peer_vars)))
                 times = {name: [] for name, _ in programs}
+                per_neighbour = {name: [] for name, _ in programs if name != "LAMMPS"}
                 load_before = os.getloadavg()[0]
                 for k in range(args.pairs):
                     for name, fn in (programs if k % 2 == 0 else programs[::-1]):
-                        times[name].append(fn()["ns"])
+                        result = fn()
+                        times[name].append(result["ns"])
+                        if name in per_neighbour:
+                            per_neighbour[name].append(result["json"]["ns_per_neighbour"])
                 print(f"{geo['particles']} fluid + {geo['boundary_particles']} boundary particles "
                       f"(spacing {geo['spacing']}, H = {geo['length']:.4g}), {t} thread{'s' if t > 1 else ''}"
                       f"{' / ranks' if lmp else ''}, {steps} steps, {args.pairs} rounds "
                       f"(ns per fluid particle-step, median (min .. max)); load average "
                       f"{load_before:.1f} before, {os.getloadavg()[0]:.1f} after")
                 for name in times:
-                    print(f"  {name:9s} {summary(times[name])}")
+                    extra = ""
+                    if name in per_neighbour:
+                        extra = f"; pair work {statistics.median(per_neighbour[name]):.2f} ns per neighbour"
+                    print(f"  {name:9s} {summary(times[name])}{extra}")
                 rec = {"particles": geo["particles"], "threads": t, "steps": steps, "ns": times,
+                       "ns_per_neighbour": per_neighbour,
                        "load_before": load_before, "load_after": os.getloadavg()[0]}
                 for a_name, b_name in (("sphlab", "baseline"), ("sphlab", "LAMMPS"), ("baseline", "LAMMPS")):
                     if a_name in times and b_name in times:
