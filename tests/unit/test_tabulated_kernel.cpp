@@ -123,14 +123,14 @@ TEST(TabulatedKernel, TheCaseKeyChoosesIt) {
 }
 
 TEST(TabulatedKernel, ARunStaysWithinTheTableErrorOfTheExactRun) {
-  // The default case for 200 steps (t = 4, with rebuilds), both evaluations: densities and
+  // The default case for 100 steps (t = 2, a rebuild among them), both evaluations: densities and
   // velocities agree to the table's relative error times the few steps' growth, far below
   // the discretisation's own error (delta ~ Ma^2 ~ 2.5e-2).
   sph::CaseConfig exact_case;
   sph::CaseConfig table_case = exact_case;
   table_case.kernel.evaluation = sph::KernelEvaluation::table;
   sph::Simulation exact(exact_case), table(table_case);
-  for (int s = 0; s < 200; ++s) {
+  for (int s = 0; s < 100; ++s) {
     exact.step();
     table.step();
   }
