@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "sph/core/error.hpp"
 #include "sph/io/case_loader.hpp"
@@ -136,11 +137,15 @@ TEST(TabulatedKernel, ARunStaysWithinTheTableErrorOfTheExactRun) {
   }
   const sph::Particles &a = exact.particles(), &b = table.particles();
   ASSERT_EQ(a.size(), b.size());
+  // Matched by id: a rebuild decision near its threshold could fall on another step in the
+  // two runs, and a rebuild re-sorts the particles.
+  std::vector<std::size_t> index_in_b(b.size());
+  for (std::size_t i = 0; i < b.size(); ++i) index_in_b[static_cast<std::size_t>(b.id[i])] = i;
   double rho_error = 0.0, v_error = 0.0, v_scale = 0.0;
   for (std::size_t i = 0; i < a.n_fluid; ++i) {
-    ASSERT_EQ(a.id[i], b.id[i]);  // the same particles in the same order (same rebuilds)
-    rho_error = std::max(rho_error, std::abs(a.rho[i] - b.rho[i]) / a.rho[i]);
-    v_error = std::max(v_error, std::hypot(a.vx[i] - b.vx[i], a.vy[i] - b.vy[i]));
+    const std::size_t k = index_in_b[static_cast<std::size_t>(a.id[i])];
+    rho_error = std::max(rho_error, std::abs(a.rho[i] - b.rho[k]) / a.rho[i]);
+    v_error = std::max(v_error, std::hypot(a.vx[i] - b.vx[k], a.vy[i] - b.vy[k]));
     v_scale = std::max(v_scale, std::hypot(a.vx[i], a.vy[i]));
   }
   EXPECT_LT(rho_error, 1e-5);
