@@ -6,6 +6,7 @@
 // docs/corrections/corrections.png with its table (python/sphlab_plots/corrections.py), which
 // also writes data/measured_corrections.csv for `sphlab advise`.
 #include <fmt/format.h>
+#include <omp.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -57,12 +58,16 @@ const std::vector<Timed> timed_corrections{
 /// median of the pairs' ratios with their range.
 nlohmann::json time_corrections() {
   nlohmann::json out;
+  // One thread: a second one spins at every barrier while the machine runs anything else
+  // (docs/performance.md), which would time the machine's load, not the correction.
+  const int threads_before = omp_get_max_threads();
+  omp_set_num_threads(1);
   auto bench = [](const std::vector<std::string>& overrides) {
     sph::BenchmarkOptions o;
     o.base.neighbors.skin = 0.1;  // the study's
     o.base.fluid.stiffness = 6.5;
     for (const std::string& s : overrides) sph::apply_override(o.base, s);
-    o.steps = 400;
+    o.steps = 1000;
     o.repeats = 3;
     return sph::run_benchmark(o).ns_per_particle_step;
   };
@@ -79,6 +84,7 @@ nlohmann::json time_corrections() {
     std::cout << fmt::format("  {}: {:.2f} x the uncorrected step ({:.2f}-{:.2f})\n", t.label,
                              sorted[sorted.size() / 2], sorted.front(), sorted.back());
   }
+  omp_set_num_threads(threads_before);
   return out;
 }
 

@@ -47,6 +47,19 @@ def label(row):
     return " + ".join(parts) if parts else "uncorrected"
 
 
+def run_label(row, run_dir):
+    """The label of a run from its resolved case (config.toml), so that keys a study sets for all
+    its cases ([study.set], absent from results.csv) count too; the row's own columns otherwise."""
+    config = common.read_toml(os.path.join(run_dir, "config.toml"))
+    if not config:
+        return label(row)
+    flat = {}
+    for table in ("corrections", "density"):
+        for key, value in (config.get(table) or {}).items():
+            flat[f"{table}.{key}"] = ("true" if value else "false") if isinstance(value, bool) else str(value)
+    return label(flat)
+
+
 def key_of_ratio(ratio):
     """The table column a ratio belongs to (within 1%), or None."""
     for r in TABLE_RATIOS:
@@ -85,7 +98,7 @@ def collect(runs):
                 "ns": num(row, "ns_per_particle_step"),
                 "short": study == SHORT,
             }
-            out.setdefault(label(row), {})[ratio] = record
+            out.setdefault(run_label(row, run_dir), {})[ratio] = record
     return out
 
 
@@ -132,7 +145,8 @@ def flow_rows(runs, study):
     directory = os.path.join(runs, study)
     out = {}
     for row in common.read_rows(os.path.join(directory, "results.csv")):
-        out.setdefault(label(row), []).append((row, os.path.join(directory, row.get("run_dir", ""))))
+        run_dir = os.path.join(directory, row.get("run_dir", ""))
+        out.setdefault(run_label(row, run_dir), []).append((row, run_dir))
     return out
 
 
