@@ -245,7 +245,7 @@ def main(argv=None):
         ax.axvline(3e-3, color="k", ls=":", lw=0.8)
         ax.set_xscale("log")
         ax.set_xlim(2.5e-4, 1e-2)
-        ax.set_ylim(0.9, 1.6)
+        ax.set_ylim(0.9, 2.0)  # Lind shifting reaches 1.9
         ax.set_title(name, fontsize=9)
         ax.set_xlabel(r"$\nu_0\dot\gamma/K$")
         if k % columns == 0:
