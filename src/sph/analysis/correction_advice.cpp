@@ -90,9 +90,9 @@ std::string corrections_advice(const CaseConfig& config, const Advice& advice, c
       "best first:\n",
       nearest);
   for (const MeasuredCorrection& m : here)
-    out += fmt::format("                   {:<28} mu/mu0 = {:.3f} +- {:.3f}{}\n", m.correction, m.mu_ratio, m.stderr_,
+    out += fmt::format("                   {:<40} mu/mu0 = {:.3f} +- {:.2g}{}\n", m.correction, m.mu_ratio, m.stderr_,
                        m.steady ? "" : " (not steady)");
-  for (const MeasuredCorrection& m : stopped) out += fmt::format("                   {:<28} stopped unstable\n", m.correction);
+  for (const MeasuredCorrection& m : stopped) out += fmt::format("                   {:<40} stopped unstable\n", m.correction);
   if (std::abs(std::log(nearest / advice.ratio)) > std::log(1.5))
     out += fmt::format("                   (the case's ratio {:.3g} is more than 1.5 times from the nearest measured one)\n",
                        advice.ratio);
