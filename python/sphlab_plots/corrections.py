@@ -166,21 +166,20 @@ def other_flows(runs):
                 return f"{num(row, 'mu_ratio'):.4f} (ratio {num(row, 'ratio'):.2g})"
         return "not run"
 
-    def re100_cell(entries):
+    def run_cell(entries, finished):
+        """The first run's cell: finished(row) if it finished, where it stopped if it stopped."""
         for row, run_dir in entries:
             if row.get("status") == "finished":
-                return f"ran to t = 2: ν_eff/ν₀ = {num(row, 'mu_ratio'):.3f}"
+                return finished(row)
             if row.get("status") == "failed":
                 return f"stopped at t = {last_time(run_dir):.3g}"
         return "not run"
 
+    def re100_cell(entries):
+        return run_cell(entries, lambda row: f"ran to t = 2: ν_eff/ν₀ = {num(row, 'mu_ratio'):.3f}")
+
     def cavity_cell(entries):
-        for row, run_dir in entries:
-            if row.get("status") == "finished":
-                return f"{num(row, 'ghia_u_rms'):.3f} / {num(row, 'ghia_v_rms'):.3f}"
-            if row.get("status") == "failed":
-                return f"stopped at t = {last_time(run_dir):.3g}"
-        return "not run"
+        return run_cell(entries, lambda row: f"{num(row, 'ghia_u_rms'):.3f} / {num(row, 'ghia_v_rms'):.3f}")
 
     names = list(dict.fromkeys(list(tg) + list(re100) + list(cavity)))
     lines = ["", "## The other flows", "",
