@@ -10,21 +10,15 @@
 #include <string>
 
 #include "cli_support.hpp"
+#include "threads_support.hpp"
 #include "sph/scenes/scene_defaults.hpp"
 #include "sph/simulation/simulation.hpp"
 
 namespace fs = std::filesystem;
 
-namespace {
+using threads_test::run_with_threads;
 
-sph::Particles run_with_threads(const sph::CaseConfig& c, int threads, int steps) {
-  const int before = omp_get_max_threads();
-  omp_set_num_threads(threads);
-  sph::Simulation sim(c);
-  for (int s = 0; s < steps; ++s) sim.step();
-  omp_set_num_threads(before);
-  return sim.particles();
-}
+namespace {
 
 bool same(const sph::Particles& a, const sph::Particles& b) {
   return a.x == b.x && a.y == b.y && a.vx == b.vx && a.vy == b.vy && a.rho == b.rho && a.ax == b.ax && a.ay == b.ay;

@@ -2,6 +2,8 @@
 // channel turned by 90 degrees), the Poiseuille scene against its analytic series, the
 // Taylor-Green decay, the cavity against Ghia et al. (1982).
 #include <gtest/gtest.h>
+
+#include "threads_support.hpp"
 #include <omp.h>
 
 #include <algorithm>
@@ -109,15 +111,7 @@ TEST(TaylorGreenScene, DecaysAtTheNewtonianRateInTheNewtonianRegime) {
   EXPECT_NEAR(nu_ratio, 1.0, 0.02);
 }
 
-/// The state after `steps` steps of the scene with `threads` OpenMP threads.
-sph::Particles run_with_threads(const sph::CaseConfig& c, int threads, int steps) {
-  const int before = omp_get_max_threads();
-  omp_set_num_threads(threads);
-  sph::Simulation sim(c);
-  for (int s = 0; s < steps; ++s) sim.step();
-  omp_set_num_threads(before);
-  return sim.particles();
-}
+using threads_test::run_with_threads;
 
 TEST(SceneDeterminism, OneAndTwoThreadsGiveTheSameBitsInEveryBox) {
   // The half lists' row schedule (verlet_list.hpp) with a periodic x seam (Taylor-Green), an
