@@ -19,6 +19,7 @@
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
+#include "figure_study.hpp"
 #include "sph/io/atomic_file.hpp"
 #include "sph/io/case_loader.hpp"
 #include "sph/simulation/benchmark.hpp"
@@ -96,23 +97,11 @@ int corrections(const CorrectionsArguments& a) {
   for (const char* name : {"couette", "short", "pair", "taylor_green", "taylor_green_re100", "cavity"}) {
     const fs::path file = source / "studies" / "corrections" / (std::string(name) + ".toml");
     if (!fs::exists(file)) continue;
-    const sph::StudySpec spec = sph::load_study_file(file);
-    const auto cases = sph::expand_study(spec);
-    sph::StudyRunOptions options;
-    options.directory = fs::path(a.runs) / spec.name;
-    options.jobs = a.jobs > 0 ? a.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-    options.after_each_case = [&] { sph::write_results(spec, cases, options.directory); };
-    if (!a.no_run) {
-      std::cout << fmt::format("study {} ({}): {} cases in {}\n", spec.name, file.string(), cases.size(),
-                               options.directory.string());
-      const sph::StudyRunReport report = sph::run_study_cases(spec, cases, options, std::cerr);
-      failures += static_cast<int>(report.failed);  // a correction that goes unstable is a result
-      std::cout << fmt::format("  {} run, {} skipped, {} failed, {:.0f} s\n", report.ran, report.skipped, report.failed,
-                               report.wall_seconds);
-    }
-    sph::write_results(spec, cases, options.directory);
+    const fs::path directory = fs::path(a.runs) / sph::load_study_file(file).name;
+    // A correction that goes unstable is a result, shown in the table.
+    failures += sphlab_cli::run_figure_study(file, directory, a.jobs, 1, a.no_run);
     // psi4/psi6 of each finished run's last state (order.csv), what the table's order column reads.
-    for (const auto& entry : fs::directory_iterator(options.directory))
+    for (const auto& entry : fs::directory_iterator(directory))
       if (entry.is_directory() && fs::exists(entry.path() / "summary.json") && !fs::exists(entry.path() / "order.csv"))
         sph::run_shell(fmt::format("'{}' order '{}' > /dev/null", exe.string(), entry.path().string()));
   }
@@ -122,18 +111,10 @@ int corrections(const CorrectionsArguments& a) {
     fs::create_directories(cost.parent_path());
     sph::write_file_atomically(cost, time_corrections().dump(2) + "\n");
   }
-  std::vector<std::string> args{"corrections", "--runs", a.runs, "--out", out.string(), "--data",
-                                (source / "data").string()};
-  const std::string command = sph::plot_package_command(args);
-  if (command.empty()) {
-    std::cerr << "error: figure not drawn: " << sph::plot_python_problem() << "\n";
-    return 1;
-  }
-  std::cout << command << "\n";
-  const int status = sph::run_shell(command);
-  if (status != 0) std::cerr << fmt::format("error: sphlab_plots corrections failed with exit status {}\n", status);
+  const int status = sphlab_cli::draw_with_plot_package(
+      {"corrections", "--runs", a.runs, "--out", out.string(), "--data", (source / "data").string()});
   if (failures > 0) std::cout << fmt::format("{} case(s) stopped (see their run.log; shown in the table)\n", failures);
-  return status != 0 ? 1 : 0;
+  return status;
 }
 
 const sphlab_cli::CommandRegistration registration(46, [](CLI::App& app) -> std::function<int()> {

@@ -11,6 +11,7 @@
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
+#include "figure_study.hpp"
 #include "sph/core/error.hpp"
 #include "sph/simulation/plot.hpp"
 #include "sph/study/study_results.hpp"
@@ -34,38 +35,14 @@ int flows(const FlowsArguments& a) {
   const fs::path out = a.out.empty() ? source / "docs" / "flows" : fs::path(a.out);
   const std::vector<std::string> scenes = a.scenes.empty() ? flow_scenes : a.scenes;
   int failures = 0;
-  for (const std::string& scene : scenes) {
-    const fs::path file = source / "studies" / "flows" / (scene + ".toml");
-    const sph::StudySpec spec = sph::load_study_file(file);
-    const auto cases = sph::expand_study(spec);
-    sph::StudyRunOptions options;
-    options.directory = fs::path(a.runs) / scene;
-    options.threads = a.threads;
-    options.jobs = a.jobs > 0 ? a.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / a.threads);
-    options.after_each_case = [&] { sph::write_results(spec, cases, options.directory); };
-    if (!a.no_run) {
-      std::cout << fmt::format("study {} ({}): {} cases in {}\n", spec.name, file.string(), cases.size(),
-                               options.directory.string());
-      const sph::StudyRunReport report = sph::run_study_cases(spec, cases, options, std::cerr);
-      // A case that stops unstable is a result here (the elastic regime), recorded as failed.
-      failures += static_cast<int>(report.failed);
-      std::cout << fmt::format("  {} run, {} skipped, {} failed, {:.0f} s\n", report.ran, report.skipped, report.failed,
-                               report.wall_seconds);
-    }
-    sph::write_results(spec, cases, options.directory);
-  }
-  std::vector<std::string> args{"flows", "--runs", a.runs, "--out", out.string(), "--data",
-                                (source / "data").string()};
-  const std::string command = sph::plot_package_command(args);
-  if (command.empty()) {
-    std::cerr << "error: figure not drawn: " << sph::plot_python_problem() << "\n";
-    return 1;
-  }
-  std::cout << command << "\n";
-  const int status = sph::run_shell(command);
-  if (status != 0) std::cerr << fmt::format("error: sphlab_plots flows failed with exit status {}\n", status);
+  for (const std::string& scene : scenes)
+    // A case that stops unstable is a result here (the elastic regime), recorded as failed.
+    failures += sphlab_cli::run_figure_study(source / "studies" / "flows" / (scene + ".toml"), fs::path(a.runs) / scene,
+                                             a.jobs, a.threads, a.no_run);
+  const int status = sphlab_cli::draw_with_plot_package(
+      {"flows", "--runs", a.runs, "--out", out.string(), "--data", (source / "data").string()});
   if (failures > 0) std::cout << fmt::format("{} case(s) stopped (see their run.log; counted in the tables)\n", failures);
-  return status != 0 ? 1 : 0;
+  return status;
 }
 
 const sphlab_cli::CommandRegistration registration(45, [](CLI::App& app) -> std::function<int()> {

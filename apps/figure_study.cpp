@@ -1,0 +1,50 @@
+#include "figure_study.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <iostream>
+#include <thread>
+
+#include "sph/simulation/plot.hpp"
+#include "sph/study/study_results.hpp"
+#include "sph/study/study_runner.hpp"
+
+namespace sphlab_cli {
+
+int run_figure_study(const std::filesystem::path& file, const std::filesystem::path& directory, int jobs,
+                     int threads, bool no_run) {
+  const sph::StudySpec spec = sph::load_study_file(file);
+  const auto cases = sph::expand_study(spec);
+  sph::StudyRunOptions options;
+  options.directory = directory;
+  options.threads = threads;
+  options.jobs = jobs > 0 ? jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / threads);
+  options.after_each_case = [&] { sph::write_results(spec, cases, options.directory); };
+  int failed = 0;
+  if (!no_run) {
+    std::cout << fmt::format("study {} ({}): {} cases in {}\n", spec.name, file.string(), cases.size(),
+                             options.directory.string());
+    const sph::StudyRunReport report = sph::run_study_cases(spec, cases, options, std::cerr);
+    failed = static_cast<int>(report.failed);
+    std::cout << fmt::format("  {} run, {} skipped, {} failed, {:.0f} s\n", report.ran, report.skipped, report.failed,
+                             report.wall_seconds);
+  }
+  sph::write_results(spec, cases, options.directory);
+  return failed;
+}
+
+int draw_with_plot_package(const std::vector<std::string>& args) {
+  const std::string command = sph::plot_package_command(args);
+  if (command.empty()) {
+    std::cerr << "error: figure not drawn: " << sph::plot_python_problem() << "\n";
+    return 1;
+  }
+  std::cout << command << "\n";
+  const int status = sph::run_shell(command);
+  if (status != 0)
+    std::cerr << fmt::format("error: sphlab_plots {} failed with exit status {}\n", args.empty() ? "" : args[0], status);
+  return status != 0 ? 1 : 0;
+}
+
+}  // namespace sphlab_cli
