@@ -19,6 +19,12 @@ std::string case_source(const std::string& file);
 inline constexpr int max_threads = 1024;
 inline constexpr int max_jobs = 1024;
 
+/// --order of `sphlab study` and `sphlab paper` (sph::CaseOrder, sph/study/study_runner.hpp).
+inline const std::vector<std::string> order_names{"longest-first", "listed"};
+inline constexpr const char* order_help =
+    "which case starts next: longest-first (most particle-steps left first, the default: no core idles through a "
+    "long case's tail) or listed (the study file's order)";
+
 /// Sets the OpenMP thread count when given (0 or absent: OpenMP's default).
 void set_threads(int threads);
 

@@ -27,6 +27,7 @@ namespace fs = std::filesystem;
 struct PaperArguments {
   std::vector<int> figures;
   int jobs = 0, threads = 1;
+  std::string order = "longest-first";
   std::string protocol = "paper", runs, out, studies;
   bool no_run = false;
 };
@@ -69,6 +70,7 @@ int paper(const PaperArguments& a) {
     sph::StudyRunOptions options;
     options.directory = runs / name;
     options.threads = std::max(1, a.threads);
+    options.order = sph::case_order_named(a.order);
     options.jobs = a.jobs > 0 ? a.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / options.threads);
     options.after_each_case = [&] { sph::write_results(spec, cases, options.directory); };
     double wall = 0.0;
@@ -118,6 +120,7 @@ const sphlab_cli::CommandRegistration registration(40, [](CLI::App& app) -> std:
       ->check(CLI::Range(1, sphlab_cli::max_jobs));
   cmd->add_option("--threads", args->threads, "OpenMP threads per case (default 1)")
       ->check(CLI::Range(1, sphlab_cli::max_threads));
+  cmd->add_option("--order", args->order, sphlab_cli::order_help)->check(CLI::IsMember(sphlab_cli::order_names));
   cmd->add_option("--protocol", args->protocol,
                   "paper: ramp over t = 1e4, window 1e4 (studies/*.toml; hours to days here); quick: a short "
                   "protocol for looks (studies/quick/*.toml; not validated against the paper's, see docs/paper/README.md)");

@@ -27,6 +27,7 @@ namespace {
 struct StudyArguments {
   std::string file, out;
   int jobs = 0, threads = 1;
+  std::string order = "longest-first";
 };
 
 int env_int(const char* name, int fallback) {
@@ -87,6 +88,7 @@ int run(const StudyArguments& a) {
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     const int local_ranks = std::max(1, env_int("OMPI_COMM_WORLD_LOCAL_SIZE", 1));
     options.threads = std::max(1, a.threads);
+    options.order = sph::case_order_named(a.order);
     options.jobs = a.jobs > 0 ? a.jobs : std::max(1, cores / local_ranks / options.threads);
     if (world.mpi) {
       options.share = sph::cases_for_rank(cases.size(), world.rank, world.ranks);
@@ -96,8 +98,8 @@ int run(const StudyArguments& a) {
     // run directories, so under MPI it shows the other ranks' cases finished so far too).
     if (world.rank == 0) options.after_each_case = [&] { sph::write_results(spec, cases, dir); };
     if (world.rank == 0)
-      std::cout << fmt::format("study {}: {} cases in {}, {} at a time per rank x {} thread(s){}\n", spec.name,
-                               cases.size(), dir.string(), options.jobs, options.threads,
+      std::cout << fmt::format("study {}: {} cases in {}, {} at a time per rank x {} thread(s), {}{}\n",
+                               spec.name, cases.size(), dir.string(), options.jobs, options.threads, a.order,
                                world.mpi ? fmt::format(", dealt over {} MPI ranks", world.ranks) : "");
     const sph::StudyRunReport report = sph::run_study_cases(spec, cases, options, std::cerr);
     failed_here = report.failed > 0;
@@ -153,6 +155,7 @@ const sphlab_cli::CommandRegistration registration(30, [](CLI::App& app) -> std:
       ->check(CLI::Range(1, sphlab_cli::max_jobs));
   cmd->add_option("--threads", args->threads, "OpenMP threads per case (default 1)")
       ->check(CLI::Range(1, sphlab_cli::max_threads));
+  cmd->add_option("--order", args->order, sphlab_cli::order_help)->check(CLI::IsMember(sphlab_cli::order_names));
   cmd->add_option("-o,--output", args->out, "study directory (default runs/<study.name>)");
   return [args] { return run(*args); };
 });

@@ -91,6 +91,36 @@ TEST(StudySmoke, RunsSkipsResumesAndRefusesAChangedCase) {
   fs::remove_all(dir);
 }
 
+// The order of the cases (sph::CaseOrder): by default the case with the most particle-steps
+// starts first, whatever the study file's order; --order listed keeps the file's order. One job,
+// so a case starts only after the one before has finished: each case.toml (written when its case
+// starts) is at least a whole run (> 50 ms: a process start and 100 steps) older than the next.
+TEST(StudySmoke, TheLongestCaseStartsFirstUnlessTheListedOrderIsAsked) {
+  const fs::path dir = fs::temp_directory_path() / "sphlab_test_study_order";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "order.toml") << "[study]\nname = \"order\"\n[study.grid]\n\"time.end\" = [0.5, 2.0]\n";
+  const auto started = [&](const std::string& out, const std::string& end) {
+    return fs::last_write_time(dir / out / ("time.end=" + end) / "case.toml");
+  };
+  const std::string study = std::string(SPHLAB_EXE) + " study " + (dir / "order.toml").string() + " -j 1 -o ";
+  const Result longest = shell(study + (dir / "default").string());
+  ASSERT_EQ(longest.status, 0) << longest.output;
+  EXPECT_NE(longest.output.find("1 at a time per rank x 1 thread(s), longest-first"), std::string::npos)
+      << longest.output;
+  EXPECT_LT(started("default", "2.0"), started("default", "0.5"));
+  const Result listed = shell(study + (dir / "listed").string() + " --order listed");
+  ASSERT_EQ(listed.status, 0) << listed.output;
+  EXPECT_LT(started("listed", "0.5"), started("listed", "2.0"));
+  // Any other order is refused before anything runs, naming the option and what is allowed.
+  const Result wrong = shell(study + (dir / "wrong").string() + " --order fastest");
+  EXPECT_EQ(wrong.status, 2) << wrong.output;
+  EXPECT_NE(wrong.output.find("--order"), std::string::npos) << wrong.output;
+  EXPECT_NE(wrong.output.find("longest-first"), std::string::npos) << wrong.output;
+  EXPECT_FALSE(fs::exists(dir / "wrong"));
+  fs::remove_all(dir);
+}
+
 TEST(StudySmoke, ACaseInUseByAnotherProcessIsLeftToIt) {
   // Another process holds one case's run directory (here: this test): the study runs the other
   // case, reports that one as not run, names the holder, and does not touch its directory.
@@ -129,8 +159,9 @@ TEST(StudySmoke, ResultsCsvIsCurrentWhileTheStudyRunsAndAfterItIsKilled) {
     const int null = open("/dev/null", O_WRONLY);
     dup2(null, STDOUT_FILENO);
     dup2(null, STDERR_FILENO);
+    // The file's order: the short case first, so that it finishes while the long one runs.
     execl(SPHLAB_EXE, SPHLAB_EXE, "study", (dir / "s.toml").c_str(), "-o", (dir / "out").c_str(), "-j", "1",
-          static_cast<char*>(nullptr));
+          "--order", "listed", static_cast<char*>(nullptr));
     _exit(127);
   }
   setpgid(pid, pid);

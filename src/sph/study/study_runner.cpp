@@ -7,6 +7,7 @@
 #include <csignal>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <deque>
@@ -23,7 +24,6 @@
 #include "sph/io/case_keys.hpp"
 #include "sph/io/case_loader.hpp"
 #include "sph/io/directory_lock.hpp"
-#include "sph/particles/couette_lattice.hpp"
 #include "sph/simulation/preflight.hpp"
 #include "sph/simulation/stop_signal.hpp"
 #include "sph/study/case_status.hpp"
@@ -45,6 +45,7 @@ struct Pending {
   CaseConfig config;
   CaseStatus status;
   double cost;  ///< particle-steps, for the time-left estimate
+  double left;  ///< particle-steps still to do (less than cost for a stopped case), for the order
 };
 
 struct Running {
@@ -148,6 +149,12 @@ std::string format_duration(double seconds) {
 
 fs::path self_executable() { return fs::read_symlink("/proc/self/exe"); }
 
+CaseOrder case_order_named(const std::string& name) {
+  if (name == "longest-first") return CaseOrder::longest_first;
+  if (name == "listed") return CaseOrder::listed;
+  throw InputError(fmt::format("error: --order must be longest-first or listed, got \"{}\"", name));
+}
+
 StudyRunReport run_study_cases(const StudySpec& spec, const std::vector<StudyCase>& cases,
                                const StudyRunOptions& options, std::ostream& log) {
   const auto start = Clock::now();
@@ -206,9 +213,15 @@ StudyRunReport run_study_cases(const StudySpec& spec, const std::vector<StudyCas
       }
       continue;
     }
-    const double cost = static_cast<double>(couette_fluid_count(config)) * std::round(config.time.end / config.time.dt);
-    pending.push_back({&c, std::move(config), status, cost});
+    const double cost =
+        static_cast<double>(scene_particle_count(config).fluid) * std::round(config.time.end / config.time.dt);
+    const double done_fraction = status == CaseStatus::resumable && config.time.end > 0.0
+                                     ? std::clamp(last_time(dir / "timeseries.csv") / config.time.end, 0.0, 1.0)
+                                     : 0.0;
+    pending.push_back({&c, std::move(config), status, cost, cost * (1.0 - done_fraction)});
   }
+  if (options.order == CaseOrder::longest_first)
+    std::stable_sort(pending.begin(), pending.end(), [](const Pending& a, const Pending& b) { return a.left > b.left; });
 
   const bool tty = isatty(STDERR_FILENO) != 0;
   double remaining_cost = 0.0, done_cost = 0.0;

@@ -16,10 +16,25 @@
 
 namespace sph {
 
+/// The order in which a study starts its cases.
+enum class CaseOrder {
+  /// The most particle-steps left first (longest processing time first): with J jobs the cases
+  /// that finish last are short ones, so no core idles through a long case's tail. The paper at
+  /// -j 2: 7.4 h instead of 7.9 h in the study files' order (docs/performance.md).
+  longest_first,
+  /// The study file's order (fig6.toml lists its cases cheapest first, so that a study stopped
+  /// early has whole curves).
+  listed,
+};
+
+/// "longest-first" or "listed" (the names of --order); anything else is an InputError.
+CaseOrder case_order_named(const std::string& name);
+
 struct StudyRunOptions {
   std::filesystem::path directory;    ///< the study's output directory; one run directory per case in it
   int jobs = 1;                       ///< cases at once
   int threads = 1;                    ///< OpenMP threads of each case
+  CaseOrder order = CaseOrder::longest_first;  ///< which pending case starts next
   std::filesystem::path executable;   ///< the sphlab binary; empty: this process's own (/proc/self/exe)
   std::optional<std::vector<std::size_t>> share;  ///< case indices to run; empty: all
   std::string label;                  ///< prefix of the progress line ("rank 1/2")
