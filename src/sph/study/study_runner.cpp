@@ -44,8 +44,13 @@ struct Pending {
   const StudyCase* study_case;
   CaseConfig config;
   CaseStatus status;
-  double cost;  ///< particle-steps, for the time-left estimate
-  double left;  ///< particle-steps still to do (less than cost for a stopped case), for the order
+  double cost;    ///< particle-steps, for the time-left estimate
+  double t_done;  ///< simulated time already run (a stopped case resumes there; 0 otherwise)
+  /// Particle-steps still to do, for the order.
+  [[nodiscard]] double left() const {
+    const double end = config.time.end;
+    return end > 0.0 ? cost * (1.0 - std::clamp(t_done / end, 0.0, 1.0)) : cost;
+  }
 };
 
 struct Running {
@@ -215,13 +220,11 @@ StudyRunReport run_study_cases(const StudySpec& spec, const std::vector<StudyCas
     }
     const double cost =
         static_cast<double>(scene_particle_count(config).fluid) * std::round(config.time.end / config.time.dt);
-    const double done_fraction = status == CaseStatus::resumable && config.time.end > 0.0
-                                     ? std::clamp(last_time(dir / "timeseries.csv") / config.time.end, 0.0, 1.0)
-                                     : 0.0;
-    pending.push_back({&c, std::move(config), status, cost, cost * (1.0 - done_fraction)});
+    const double t_done = status == CaseStatus::resumable ? last_time(dir / "timeseries.csv") : 0.0;
+    pending.push_back({&c, std::move(config), status, cost, t_done});
   }
   if (options.order == CaseOrder::longest_first)
-    std::stable_sort(pending.begin(), pending.end(), [](const Pending& a, const Pending& b) { return a.left > b.left; });
+    std::stable_sort(pending.begin(), pending.end(), [](const Pending& a, const Pending& b) { return a.left() > b.left(); });
 
   const bool tty = isatty(STDERR_FILENO) != 0;
   double remaining_cost = 0.0, done_cost = 0.0;
@@ -314,7 +317,7 @@ StudyRunReport run_study_cases(const StudySpec& spec, const std::vector<StudyCas
         if (job.status == CaseStatus::restart) args.emplace_back("--overwrite");
       }
       args.insert(args.end(), {"--threads", std::to_string(std::max(1, options.threads)), "--quiet", "--no-plot"});
-      const double t_start = job.status == CaseStatus::resumable ? last_time(dir / "timeseries.csv") : 0.0;
+      const double t_start = job.t_done;
       const pid_t pid = spawn(exe, args, dir / "run.log");
       running.push_back({std::move(job), pid, Clock::now(), t_start});
     }
