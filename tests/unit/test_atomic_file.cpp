@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "error_message.hpp"
 #include "sph/core/error.hpp"
 
 namespace fs = std::filesystem;
@@ -70,14 +71,9 @@ TEST_F(AtomicFileTest, PathWithoutDirectoryUsesCurrentDirectory) {
 
 TEST_F(AtomicFileTest, MissingDirectoryThrowsWithPathAndReason) {
   const fs::path target = dir_ / "no_such_dir" / "f.txt";
-  try {
-    write_file_atomically(target, "x");
-    FAIL() << "expected sph::RuntimeError";
-  } catch (const sph::RuntimeError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find((dir_ / "no_such_dir").string()), std::string::npos) << what;
-    EXPECT_NE(what.find(std::strerror(ENOENT)), std::string::npos) << what;
-  }
+  const std::string what = error_message::required<sph::RuntimeError>([&] { write_file_atomically(target, "x"); });
+  EXPECT_NE(what.find((dir_ / "no_such_dir").string()), std::string::npos) << what;
+  EXPECT_NE(what.find(std::strerror(ENOENT)), std::string::npos) << what;
 }
 
 TEST_F(AtomicFileTest, FailedRenameKeepsTargetAndRemovesTemporary) {

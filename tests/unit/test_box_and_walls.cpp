@@ -2,8 +2,11 @@
 // and both; eq. (8) for a wall of any orientation; the corner rule.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
+#include <vector>
 
 #include "sph/boundary/wall.hpp"
 #include "sph/core/box.hpp"
@@ -32,6 +35,27 @@ TEST(Box, MinimumImageAndWrapInEveryPeriodicity) {
              x.typed());
   std::visit([](const auto b) { EXPECT_EQ(b.minimum_image_x(-3.0), 1.0); EXPECT_EQ(b.minimum_image_y(-4.0), 2.0); },
              xy.typed());
+}
+
+TEST(Box, WrapWithoutFmodInsideThePeriodChangesNoBit) {
+  // periodic_wrap skips fmod for a value already in [0, L); the result must be fmod's, bit for
+  // bit (the Couette regression depends on it), for values in, just outside and far outside.
+  const auto by_fmod = [](double v, double length) {
+    double w = std::fmod(v, length);
+    if (w < 0.0) w += length;
+    if (w >= length) w = 0.0;
+    return w;
+  };
+  const double length = 6.0;
+  std::vector<double> values{0.0, -0.0, 1e-300, -1e-300, -1e-17, 3.0, std::nextafter(length, 0.0), length,
+                             std::nextafter(length, 1e9), -length, 2.5 * length, -7.25 * length, 1e17};
+  for (int k = -2000; k <= 2000; ++k) values.push_back(k * 0.0137 * length);
+  for (const double v : values) {
+    const double wrapped = sph::periodic_wrap(v, length), expected = by_fmod(v, length);
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(wrapped), std::bit_cast<std::uint64_t>(expected)) << v;
+    EXPECT_GE(wrapped, 0.0) << v;
+    EXPECT_LT(wrapped, length) << v;
+  }
 }
 
 TEST(Walls, DistanceIsExactlyThePapersForTheChannel) {

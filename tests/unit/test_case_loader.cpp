@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "error_message.hpp"
 #include "sph/core/error.hpp"
 #include "sph/io/case_keys.hpp"
 #include "sph/io/case_loader.hpp"
@@ -17,16 +18,7 @@ namespace sph {
 namespace {
 
 /// The InputError message of `action`, or a test failure if it does not throw one.
-template <class F>
-std::string error_of(F&& action) {
-  try {
-    action();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected sph::InputError";
-  return {};
-}
+std::string error_of(const auto& action) { return error_message::required<InputError>(action); }
 
 std::string load_error(const std::string& text) {
   return error_of([&] { load_case_string(text, "x.toml"); });

@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include "error_message.hpp"
 #include "sph/core/error.hpp"
 
 namespace fs = std::filesystem;
@@ -21,14 +22,8 @@ using sph::CheckpointWriter;
 
 namespace {
 
-std::string error_of(const auto& f) {
-  try {
-    f();
-  } catch (const sph::RuntimeError& e) {
-    return e.what();
-  }
-  return "";
-}
+/// The RuntimeError message of `f`, or "" if it throws none.
+std::string error_of(const auto& f) { return error_message::of<sph::RuntimeError>(f); }
 
 std::vector<double> special_doubles() {
   std::vector<double> v{0.0,

@@ -19,6 +19,7 @@
 
 #include <gtest/gtest.h>
 
+#include "error_message.hpp"
 #include "sph/core/error.hpp"
 
 namespace fs = std::filesystem;
@@ -56,14 +57,8 @@ class CsvWriterTest : public ::testing::Test {
   fs::path path_;
 };
 
-std::string error_of(const auto& f) {
-  try {
-    f();
-  } catch (const sph::RuntimeError& e) {
-    return e.what();
-  }
-  return "";
-}
+/// The RuntimeError message of `f`, or "" if it throws none.
+std::string error_of(const auto& f) { return error_message::of<sph::RuntimeError>(f); }
 
 TEST_F(CsvWriterTest, CreateWritesHeaderAndRows) {
   auto csv = CsvWriter::create(path_, columns_);

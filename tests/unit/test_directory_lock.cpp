@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "error_message.hpp"
 #include "sph/core/error.hpp"
 #include "sph/io/directory_lock.hpp"
 
@@ -27,16 +28,11 @@ fs::path fresh_directory(const std::string& name) {
 TEST(DirectoryLock, ASecondLockOnAHeldDirectoryFailsNamingTheHolder) {
   const fs::path dir = fresh_directory("held");
   std::optional<DirectoryLock> first(std::in_place, dir);
-  try {
-    DirectoryLock second(dir);
-    FAIL() << "the second lock was granted";
-  } catch (const sph::RuntimeError& e) {
-    const std::string message = e.what();
-    EXPECT_NE(message.find(dir.string()), std::string::npos) << message;
-    EXPECT_NE(message.find("in use by another sphlab process (pid " + std::to_string(::getpid()) + ")"),
-              std::string::npos)
-        << message;
-  }
+  const std::string message = error_message::required<sph::RuntimeError>([&] { DirectoryLock second(dir); });
+  EXPECT_NE(message.find(dir.string()), std::string::npos) << message;
+  EXPECT_NE(message.find("in use by another sphlab process (pid " + std::to_string(::getpid()) + ")"),
+            std::string::npos)
+      << message;
   first.reset();                        // released
   EXPECT_NO_THROW(DirectoryLock again(dir));  // and free again
   fs::remove_all(dir);
@@ -44,10 +40,6 @@ TEST(DirectoryLock, ASecondLockOnAHeldDirectoryFailsNamingTheHolder) {
 
 TEST(DirectoryLock, AMissingDirectoryIsAClearError) {
   const fs::path dir = fs::temp_directory_path() / "sphlab-lock-no-such-directory" / "below";
-  try {
-    DirectoryLock lock(dir);
-    FAIL() << "locked a directory that does not exist";
-  } catch (const sph::RuntimeError& e) {
-    EXPECT_NE(std::string(e.what()).find("cannot open the lock file"), std::string::npos) << e.what();
-  }
+  const std::string message = error_message::required<sph::RuntimeError>([&] { DirectoryLock lock(dir); });
+  EXPECT_NE(message.find("cannot open the lock file"), std::string::npos) << message;
 }

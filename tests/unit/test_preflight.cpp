@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "error_message.hpp"
 #include "sph/core/error.hpp"
 #include "sph/io/case_loader.hpp"
 #include "sph/particles/couette_lattice.hpp"
@@ -17,12 +18,7 @@ using sph::CaseConfig;
 std::string refusal(const std::string& assignment, const sph::SizeLimits& limits = {}) {
   CaseConfig c;
   sph::apply_override(c, assignment);
-  try {
-    (void)sph::preflight(c, "test", limits);
-  } catch (const sph::InputError& e) {
-    return e.what();
-  }
-  return "";
+  return error_message::of<sph::InputError>([&] { (void)sph::preflight(c, "test", limits); });
 }
 
 bool names(const std::string& message, const std::string& what) { return message.find(what) != std::string::npos; }
@@ -61,13 +57,9 @@ TEST(Preflight, RefusesHugeFiniteValuesNamingTheKeys) {
   CaseConfig c;
   c.time.end = 1e6;
   c.output.snapshots_every = 1e-6;
-  EXPECT_THROW((void)sph::preflight(c, "test"), sph::InputError);
-  try {
-    (void)sph::preflight(c, "test");
-  } catch (const sph::InputError& e) {
-    EXPECT_TRUE(names(e.what(), "the VTU snapshots (time.end = 1000000 / output.snapshots_every = 1e-06) would be 5e+07"))
-        << e.what();
-  }
+  const std::string snapshots = error_message::required<sph::InputError>([&] { (void)sph::preflight(c, "test"); });
+  EXPECT_TRUE(names(snapshots, "the VTU snapshots (time.end = 1000000 / output.snapshots_every = 1e-06) would be 5e+07"))
+      << snapshots;
   EXPECT_TRUE(names(refusal("domain.spacing=0.001"), "the particle count")) << refusal("domain.spacing=0.001");
   for (const char* ok : {"output.every=1e18", "output.snapshots_every=1e300", "output.checkpoint_every=1e18",
                          "walls.beta_max=inf", "time.end=1"})
@@ -108,12 +100,9 @@ TEST(Preflight, RefusesWhatExceedsTheMemory) {
 TEST(Preflight, ChecksAStudyCaseByCaseAndAsAWhole) {
   CaseConfig bad;
   bad.time.end = 1e18;
-  try {
-    sph::preflight_study({CaseConfig{}, bad}, {"a", "b"}, 1, "s.toml");
-    ADD_FAILURE() << "not refused";
-  } catch (const sph::InputError& e) {
-    EXPECT_TRUE(names(e.what(), "s.toml: case 2 (b)")) << e.what();
-  }
+  const std::string study = error_message::required<sph::InputError>(
+      [&] { sph::preflight_study({CaseConfig{}, bad}, {"a", "b"}, 1, "s.toml"); });
+  EXPECT_TRUE(names(study, "s.toml: case 2 (b)")) << study;
   sph::SizeLimits limits;
   limits.max_memory_bytes = 3 * sph::problem_size(CaseConfig{}).memory_bytes;
   EXPECT_NO_THROW(sph::preflight_study({CaseConfig{}, CaseConfig{}, CaseConfig{}}, {"a", "b", "c"}, 3, "s", limits));

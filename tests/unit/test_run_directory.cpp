@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "error_message.hpp"
 #include "sph/core/error.hpp"
 #include "sph/io/run_directory.hpp"
 
@@ -24,14 +25,8 @@ class RunDirectory : public ::testing::Test {
   fs::path dir_;
 };
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const sph::InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+/// The InputError message of `f`, or "" if it throws none.
+std::string message_of(const auto& f) { return error_message::of<sph::InputError>(f); }
 
 TEST_F(RunDirectory, RefusesADirectoryOfSomeoneElsesFiles) {
   EXPECT_NO_THROW(sph::check_output_directory(dir_, false));           // empty

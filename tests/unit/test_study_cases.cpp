@@ -1,6 +1,7 @@
 // Grid expansion, explicit cases, study.set, run-directory names.
 #include <gtest/gtest.h>
 
+#include "error_message.hpp"
 #include "sph/core/error.hpp"
 #include "sph/study/study_cases.hpp"
 
@@ -60,12 +61,8 @@ TEST(StudyCases, CrossKeyProblemsOfACaseNameTheCase) {
   const auto spec = spec_of("[study]\nname = \"t\"\n[study.grid]\n\"domain.spacing\" = [0.3, 0.7]\n");
   const auto cases = sph::expand_study(spec);
   EXPECT_NO_THROW((void)sph::resolve_case(spec, cases[0]));
-  try {
-    (void)sph::resolve_case(spec, cases[1]);
-    FAIL() << "6 / 0.7 is not whole";
-  } catch (const sph::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("s.toml case 2 (domain.spacing=0.7)"), std::string::npos) << e.what();
-  }
+  const std::string what = error_message::required<sph::InputError>([&] { (void)sph::resolve_case(spec, cases[1]); });
+  EXPECT_NE(what.find("s.toml case 2 (domain.spacing=0.7)"), std::string::npos) << what;  // 6 / 0.7 is not whole
 }
 
 TEST(StudyCases, RepeatedCaseIsRejected) {

@@ -2,18 +2,15 @@
 // line:col, the key and what is allowed, like case files).
 #include <gtest/gtest.h>
 
+#include "error_message.hpp"
 #include "sph/core/error.hpp"
 #include "sph/study/study_file.hpp"
 
 namespace {
 
+/// The InputError message of loading the study `text`, or "" if it loads.
 std::string error_of(const std::string& text) {
-  try {
-    (void)sph::load_study_string(text, "s.toml", ".");
-  } catch (const sph::InputError& e) {
-    return e.what();
-  }
-  return "";
+  return error_message::of<sph::InputError>([&] { (void)sph::load_study_string(text, "s.toml", "."); });
 }
 
 TEST(StudyFile, ReadsGridSetAndCasesInFileOrder) {

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <vector>
 
+#include "error_message.hpp"
 #include "sph/core/error.hpp"
 #include "sph/io/case_loader.hpp"
 #include "sph/kernels/kernel.hpp"
@@ -105,22 +106,15 @@ TEST(TabulatedKernel, TheCaseKeyChoosesIt) {
   c = sph::load_case_string("[kernel]\nevaluation = \"table\"\n", "t.toml");
   EXPECT_EQ(c.kernel.evaluation, sph::KernelEvaluation::table);
   EXPECT_TRUE(std::holds_alternative<sph::TabulatedKernel>(make_kernel(c.kernel.type, 1.0, c.kernel.evaluation)));
-  try {
-    (void)sph::load_case_string("[kernel]\ntype = \"wendland_c2\"\nevaluation = \"table\"\n", "t.toml");
-    FAIL() << "a table of the Wendland kernel was accepted";
-  } catch (const sph::InputError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("kernel.evaluation"), std::string::npos) << what;
-    EXPECT_NE(what.find("quintic"), std::string::npos) << what;
-  }
-  try {
-    (void)sph::load_case_string("[kernel]\nevaluation = \"tables\"\n", "t.toml");
-    FAIL() << "a misspelt word was accepted";
-  } catch (const sph::InputError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("kernel.evaluation"), std::string::npos) << what;
-    EXPECT_NE(what.find("did you mean \"table\""), std::string::npos) << what;
-  }
+  const auto refusal = [](const char* text) {
+    return error_message::required<sph::InputError>([&] { (void)sph::load_case_string(text, "t.toml"); });
+  };
+  const std::string wendland = refusal("[kernel]\ntype = \"wendland_c2\"\nevaluation = \"table\"\n");
+  EXPECT_NE(wendland.find("kernel.evaluation"), std::string::npos) << wendland;
+  EXPECT_NE(wendland.find("quintic"), std::string::npos) << wendland;
+  const std::string misspelt = refusal("[kernel]\nevaluation = \"tables\"\n");
+  EXPECT_NE(misspelt.find("kernel.evaluation"), std::string::npos) << misspelt;
+  EXPECT_NE(misspelt.find("did you mean \"table\""), std::string::npos) << misspelt;
 }
 
 TEST(TabulatedKernel, ARunStaysWithinTheTableErrorOfTheExactRun) {

@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include "error_message.hpp"
 #include "sph/core/error.hpp"
 
 namespace fs = std::filesystem;
@@ -136,14 +137,10 @@ TEST_F(VtuWriterTest, Errors) {
                sph::RuntimeError);
   std::vector<double> bad = rho;
   bad[1] = std::numeric_limits<double>::quiet_NaN();
-  try {
-    (void)sph::vtu_document(x, y, {VtuField::scalar("rho", bad)}, 0.0);
-    FAIL() << "expected sph::RuntimeError";
-  } catch (const sph::RuntimeError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("'rho'"), std::string::npos) << what;
-    EXPECT_NE(what.find("particle 1"), std::string::npos) << what;
-  }
+  const std::string what = error_message::required<sph::RuntimeError>(
+      [&] { (void)sph::vtu_document(x, y, {VtuField::scalar("rho", bad)}, 0.0); });
+  EXPECT_NE(what.find("'rho'"), std::string::npos) << what;
+  EXPECT_NE(what.find("particle 1"), std::string::npos) << what;
   EXPECT_THROW(sph::vtu_document(bad, y, {}, 0.0), sph::RuntimeError);
 }
 

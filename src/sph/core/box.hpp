@@ -24,6 +24,9 @@ enum class Periodicity : std::uint8_t { none, x, y, xy };
 
 /// Wraps a position into [0, length); valid for any finite value.
 inline double periodic_wrap(double v, double length) {
+  // Nearly every call in a step: a particle still inside the period. fmod would return v itself
+  // (it is exact), so skipping it changes no bit and saves its call (docs/performance.md).
+  if (v >= 0.0 && v < length) return v;
   double w = std::fmod(v, length);
   if (w < 0.0) w += length;
   if (w >= length) w = 0.0;  // fmod of a tiny negative number can round up to length
